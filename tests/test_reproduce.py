@@ -32,8 +32,9 @@ import pytest
 
 from rotorkit.cli import main
 from rotorkit.rig.reproduce import ReproduceSettings
-from rotorkit.rig.reproduce.context import study_system
+from rotorkit.rig.reproduce.context import CONTACT_LOST_N, study_system
 from rotorkit.rig.reproduce.run import _reusable, checksum, plan
+from rotorkit.rig.reproduce.settings import SEED_SPECTRUM_RPM
 
 SEED_NUMERICAL = [28.36, 30.25, 45.82, 169.27, 174.65]
 SEED_EXPERIMENTAL = [27.21, 31.35, 44.72, 167.73, 174.48]
@@ -260,6 +261,55 @@ def test_spectrum_1180_bpfo_family_with_every_bearing_in_contact(out):
     assert min(s["bearing_min_load_N"]) > 0.05 * min(s["bearing_static_load_N"])
     text = (out[0] / "report.md").read_text()
     assert "Every bearing stays in contact" in text
+
+
+def test_spectrum_1180_unbalance_scan(out):
+    scan = csv(out, "spectrum_1180_unbalance.csv")
+    s = ReproduceSettings.quick_variant()
+    masses = sorted(1e3 * m for m in (*s.spectrum_unbalance_masses, 0.066))
+    np.testing.assert_allclose(scan["unbalance_g"], masses)
+    by_g = scan.set_index("unbalance_g")
+    # the seed's 66 g row is the spectrum step itself
+    main_step = summary(out, "spectrum_1180")
+    assert by_g.loc[66.0, "bpfo_amplitude"] == pytest.approx(main_step["bpfo_amp"], rel=1e-9)
+    # without unbalance the load zone stands still: no 1x modulation, no +-kx sidebands among the
+    # strongest lines (McFadden & Smith 1984: sidebands need a load or transfer path that turns)
+    assert by_g.loc[0.0, "sidebands_in_top5"] == 0
+    assert by_g.loc[66.0, "sidebands_in_top5"] >= 1
+    # a fixed load zone keeps the dent loaded at every ball passage: the fundamental is there
+    assert by_g.loc[0.0, "bpfo_amplitude"] > 0
+    text = (out[0] / "report.md").read_text()
+    assert "The same hold at smaller unbalance masses" in text
+    lost = scan[scan[["min_load_a_N", "min_load_b_N"]].min(axis=1) < CONTACT_LOST_N]
+    if len(lost):  # the report names the masses at which the bearings lose contact
+        assert "lose contact once per revolution" in text
+
+
+def test_manifest_records_when_bearings_lose_contact(out):
+    loads = manifest(out)["min_bearing_loads"]
+    for r in loads:
+        frac, rpm = r["out_of_contact_fraction"], r["out_of_contact_rpm"]
+        assert len(frac) == len(rpm) == 2
+        for j in range(2):
+            assert 0.0 <= frac[j] <= 1.0
+            # consistent with the smallest load: out of contact exactly when it falls below 1 N
+            assert (frac[j] > 0) == (r["min_load_N"][j] < CONTACT_LOST_N)
+            assert (rpm[j] is None) == (frac[j] == 0)
+    by_case = {r["case"]: r for r in loads}
+    # at the seed's 1180 rpm with 66 g every bearing stays in contact
+    assert by_case["1180 rpm hold, outer-race dent, 66 g"]["out_of_contact_fraction"] == [0.0, 0.0]
+    # the run-up to 1000 rpm with 66 g loses contact where the unbalance reaction m e w^2 A(w)
+    # balances the static load. The quick run finds that balance at 1180 rpm with some mass
+    # m_b < 66 g; below the first critical speed the amplification A grows with speed, so with
+    # 66 g the balance lies at or above 1180 sqrt(m_b / 66 g) rpm (5 % for the width of the band)
+    scan = csv(out, "spectrum_1180_unbalance.csv")
+    balanced = scan.loc[scan[["min_load_a_N", "min_load_b_N"]].min(axis=1) < CONTACT_LOST_N, "unbalance_g"]
+    run_up = by_case["flexible-shaft run-up 0-1000 rpm"]
+    lost = [v for v in run_up["out_of_contact_rpm"] if v is not None]
+    assert lost, "the 66 g run-up to 1000 rpm should cross the balance speed"
+    assert len(balanced), "some mass below 66 g should balance the static load at 1180 rpm"
+    lower = 0.95 * SEED_SPECTRUM_RPM * np.sqrt(balanced.min() / 66.0)
+    assert min(v[0] for v in lost) >= lower
 
 
 def test_manifest_has_the_minimum_bearing_load_of_every_case(out):

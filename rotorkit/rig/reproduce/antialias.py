@@ -82,6 +82,7 @@ def step_antialias(ctx: Context) -> StepResult:
     for name, r in zip(records, (ref, front, dec, old), strict=True):
         if r.interrupted:
             raise KeyboardInterrupt("interrupted during the anti-aliasing check")
+        ctx.interrupt.check("the anti-aliasing check")
         ctx.note_loads(f"anti-aliasing check, {name}", r, (_START, _START + _LENGTH))
     ref_band = band_rms(*records["reference 204.8 kHz"][:2], *BAND, boxcar_rate=rate_ref)
     rows, bands = [], []

@@ -29,12 +29,19 @@ from ..acquisition import acquire
 from ..dynamics import rig_load_zones, rig_system
 from ..model import default_rig
 from ..settling import settling_time
+from .interrupts import StudyInterrupt
 from .settings import ReproduceSettings
 
-__all__ = ["STUDY_DEFECTS", "Context", "Hold", "study_system"]
+__all__ = ["CONTACT_LOST_N", "STUDY_DEFECTS", "Context", "Hold", "study_system"]
 
 #: Defect cases of the study (on the disc-side bearing B).
 STUDY_DEFECTS: tuple[str, ...] = ("none", "outer", "inner")
+
+#: A bearing counts as out of contact while the resultant ball force on its inner ring is below
+#: this, N: 0.5 % of the rig's static loads (188 and 250 N), a single 6205 ball-race contact
+#: deflected by about 0.25 um (Hertz, delta = (Q / K)^(2/3) with K about 8e9 N/m^1.5): the ring
+#: floats in its clearance.
+CONTACT_LOST_N = 1.0
 
 
 def study_system(settings: ReproduceSettings, params: Mapping[str, float] | None = None, *,
@@ -114,10 +121,12 @@ class Hold:
 class Context:
     """Shared state of one run: settings, output directory, results of earlier steps."""
 
-    def __init__(self, out: Path, settings: ReproduceSettings, log: Callable[[str], None]):
+    def __init__(self, out: Path, settings: ReproduceSettings, log: Callable[[str], None],
+                 interrupt: StudyInterrupt | None = None):
         self.out = out
         self.s = settings
         self.log = log
+        self.interrupt = interrupt or StudyInterrupt()
         self.model = settings.model_values()
         self.params: dict = {}
         self.sim_seconds = 0.0
@@ -143,10 +152,12 @@ class Context:
         under ``label``. A Ctrl-C inside the simulation is re-raised here."""
         progress = sys.stderr.isatty() and duration >= 5.0
         t0 = time.perf_counter()
+        self.interrupt.check(label)
         res, _ = acquire(system, speed, duration, self.s.front_end, outputs=[self.s.output],
                          progress=progress)
         if res.interrupted:
             raise KeyboardInterrupt(f"interrupted during {label}")
+        self.interrupt.check(label)
         self.sim_seconds += res.wall_time
         mins = self.note_loads(label, res, window)
         self.log(f"    {label}: {duration:.2f} s simulated in {time.perf_counter() - t0:.1f} s")
@@ -154,12 +165,21 @@ class Context:
 
     def note_loads(self, label: str, res, window: tuple[float, float]) -> np.ndarray:
         """Keep (for ``manifest.json``) and return the smallest resultant force on each bearing's
-        inner ring of ``res`` over ``window`` (s), N."""
+        inner ring of ``res`` over ``window`` (s), N. Kept with it, per bearing: the fraction of
+        the window's samples out of contact (resultant below :data:`CONTACT_LOST_N`) and the
+        speeds at which that happened (``[lowest, highest]`` rpm, or None)."""
         keep = (res.time >= window[0]) & (res.time <= window[1])
         f = res.bearing_force[keep]
-        mins = np.hypot(f[..., 0], f[..., 1]).min(axis=0)
-        self.loads.append({"case": label, "window_s": [round(window[0], 4), round(window[1], 4)],
-                           "min_load_N": [float(m) for m in mins]})
+        load = np.hypot(f[..., 0], f[..., 1])
+        mins = load.min(axis=0)
+        lost = load < CONTACT_LOST_N
+        speed = np.asarray(res.speed_rpm)[keep]
+        self.loads.append({
+            "case": label, "window_s": [round(window[0], 4), round(window[1], 4)],
+            "min_load_N": [float(m) for m in mins],
+            "out_of_contact_fraction": [float(x) for x in lost.mean(axis=0)],
+            "out_of_contact_rpm": [[float(speed[c].min()), float(speed[c].max())] if c.any() else None
+                                   for c in lost.T]})
         return mins
 
     def runup(self, system, label: str, end_rpm: float | None = None, duration: float | None = None):

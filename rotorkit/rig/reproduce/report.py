@@ -12,7 +12,7 @@ import pandas as pd
 
 from ..._version import __version__
 from ..model import default_rig
-from .context import Context
+from .context import CONTACT_LOST_N, Context
 from .settings import SEED_SPECTRUM_RPM, StepResult
 
 __all__ = ["md_table", "report_markdown"]
@@ -287,9 +287,49 @@ def _section_spectrum(a: Add, ctx: Context, step: StepResult) -> None:
       + "Above a few hundred hertz the impacts ring the rig's higher modes, where the seed's correlation "
         "with its measurement also fades.")
     a("")
+    _unbalance_scan_text(a, pd.read_csv(ctx.out / "spectrum_1180_unbalance.csv"))
     a("![spectrum at 1180 rpm](spectrum_1180.png)  ")
     a("Files: [spectrum_1180.csv](spectrum_1180.csv), [spectrum_1180_peaks.csv](spectrum_1180_peaks.csv), "
-      "[spectrum_1180_envelope.csv](spectrum_1180_envelope.csv).")
+      "[spectrum_1180_envelope.csv](spectrum_1180_envelope.csv), "
+      "[spectrum_1180_unbalance.csv](spectrum_1180_unbalance.csv).")
+    a("")
+
+
+def _unbalance_scan_text(a: Add, scan: pd.DataFrame) -> None:
+    """The 1180 rpm spectrum with the dent at smaller unbalance masses: BPFO's rank."""
+    rank = scan["bpfo_rank"]
+    amp = scan["bpfo_amplitude"]
+    in_top = scan.loc[rank.notna() & (rank <= 5), "unbalance_g"]
+    a("The same hold at smaller unbalance masses (`spectrum_1180_unbalance.csv`; rank among the "
+      "15 strongest lines below 300 Hz, blank: not among them):")
+    a("")
+    cols = {"unbalance_g": "unbalance [g]", "bpfo_rank": "BPFO rank", "bpfo_amplitude": "BPFO [m/s²]",
+            "strongest_line": "strongest line", "strongest_amplitude": "its amplitude [m/s²]",
+            "bpfo_family_in_top5": "BPFO family in top 5", "sidebands_in_top5": "±kx sidebands in top 5",
+            "min_load_a_N": "min load A [N]", "min_load_b_N": "min load B [N]"}
+    tab = scan[list(cols)].rename(columns=cols)
+    tab["BPFO rank"] = [("" if pd.isna(r) else f"{int(r)}") for r in scan["bpfo_rank"]]
+    a(md_table(tab, ".3g"))
+    a("")
+    a("BPFO itself " + (f"is among the five strongest lines only at {', '.join(f'{g:g}' for g in in_top)} g"
+                        if len(in_top) else "is among the five strongest lines at none of these masses")
+      + f". Its own amplitude stays within {amp.min():.2g}-{amp.max():.2g} m/s² (a factor "
+      f"{amp.max() / amp.min():.1f}) over the scan: the dent is struck at every ball passage while the "
+      "load zone covers it. What changes is the competition: as the rotating "
+      "reaction grows, the load turns with the shaft, the impacts are modulated once per revolution "
+      "and their energy moves into the ±1x sidebands, while the harmonics that fall near the second "
+      "bending pair and the 1x grow. Without unbalance there are no sidebands, and still the third "
+      "and fourth harmonics outweigh the fundamental: in acceleration, the housing's response to the "
+      "same impact force grows as frequency squared up to that pair. The rank of the fundamental is "
+      "set by the rig's transfer path, not by the unbalance.")
+    rattle = scan[scan[["min_load_a_N", "min_load_b_N"]].min(axis=1) < CONTACT_LOST_N]
+    if len(rattle):
+        a("")
+        a(f"At {', '.join(f'{g:g}' for g in rattle['unbalance_g'])} g the rotating reaction about balances "
+          "the static load at this speed: the bearings lose contact once per revolution (smallest load "
+          "0 N), the ring rattles in its clearance and the strongest line is "
+          f"{', '.join(rattle['strongest_line'])}, the rig's response to that rattling; the seed's 66 g is "
+          "past that point, and every bearing stays in contact.")
     a("")
 
 
@@ -400,6 +440,45 @@ def _section_antialias(a: Add, step: StepResult) -> None:
     a("")
 
 
+def _contact_text(rec: dict, j: int) -> str:
+    """Out-of-contact share of bearing ``j`` in one manifest record, with its speeds."""
+    frac = rec.get("out_of_contact_fraction", [0.0, 0.0])[j]
+    rpm = rec.get("out_of_contact_rpm", [None, None])[j]
+    if frac <= 0 or rpm is None:
+        return "-"
+    return f"{100 * frac:.2g} % ({rpm[0]:.0f}-{rpm[1]:.0f} rpm)" if rpm[1] - rpm[0] > 1 else \
+        f"{100 * frac:.2g} %"
+
+
+def _loads_table(a: Add, loads: list[dict]) -> None:
+    """Smallest bearing load and time out of contact of every simulated case, and why."""
+    rows = [{"case": r["case"], "min load A [N]": r["min_load_N"][0], "min load B [N]": r["min_load_N"][1],
+             "out of contact A": _contact_text(r, 0), "out of contact B": _contact_text(r, 1)}
+            for r in loads]
+    a("Smallest resultant bearing load of every simulated case (over the whole run-up, or the "
+      f"measured part of a hold) and the share of that time a bearing is out of contact (resultant "
+      f"below {CONTACT_LOST_N:g} N, the inner ring floating in its clearance), with the speeds at "
+      "which that happened:")
+    a("")
+    a(md_table(pd.DataFrame(rows), ".0f"))
+    a("")
+    lost = [r.get("out_of_contact_rpm", [None, None]) for r in loads]
+    spans = [v for pair in lost for v in pair if v is not None and v[1] - v[0] > 1]
+    held = [r["case"] for r in loads
+            if "run-up" in r["case"] and max(r.get("out_of_contact_fraction", [1.0, 1.0])) == 0]
+    if spans:
+        lo = min(v[0] for v in spans)
+        hi = max(v[1] for v in spans)
+        a(f"Where the bearings lose contact (between {lo:.0f} and {hi:.0f} rpm in the run-ups): there the "
+          "unbalance reaction is about as large as the static load (gravity and belt pull), so the "
+          "resultant swings through zero once per revolution and the ring floats in its clearance "
+          "for part of it. Below, the load zone stays at the bottom; above, the reaction exceeds the "
+          "static load and the load turns round the bearing without vanishing (the 1180 rpm holds). "
+          "The crossing speed rises as the unbalance falls (the reaction grows as m omega^2)"
+          + (f"; run-ups that never lose contact: {', '.join(held)}." if held else "."))
+        a("")
+
+
 def _section_timings(a: Add, ctx: Context, steps: list[StepResult], total: float) -> None:
     """Wall time per step, the smallest bearing loads and how to run it again."""
     s = ctx.s
@@ -428,13 +507,7 @@ def _section_timings(a: Add, ctx: Context, steps: list[StepResult], total: float
         a(f"| {x.title} | {x.seconds:.1f} | {len(x.files)} | {reused} |")
     a(f"| total | {total:.1f} | | |")
     a("")
-    loads = pd.DataFrame([{"case": r["case"], "min load A [N]": r["min_load_N"][0],
-                           "min load B [N]": r["min_load_N"][1]} for r in ctx.loads])
-    if len(loads):
-        a("Smallest resultant bearing load of every simulated case (over the whole run-up, or the "
-          "measured part of a hold):")
-        a("")
-        a(md_table(loads, ".0f"))
-        a("")
+    if ctx.loads:
+        _loads_table(a, ctx.loads)
     a("Everything is reproducible with `python -m rotorkit reproduce --out DIR"
       f"{' --quick' if s.quick else ''}`; `manifest.json` holds every setting and file checksum.")

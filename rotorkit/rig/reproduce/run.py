@@ -1,14 +1,16 @@
 """The driver of the study: the plan of its steps, :func:`reproduce` (steps, report, manifest),
 interrupts and resuming.
 
-Nothing lost. After every step ``manifest.json`` is rewritten (a temporary file renamed over
-it) with the steps finished so far, each with its files' SHA-256 checksums. Ctrl-C stops the
-step in progress (a simulation hands back its partial record, which the step refuses), writes
-the manifest with ``interrupted: true`` and re-raises :class:`KeyboardInterrupt` (the command
-line exits with 130). A rerun into the same directory with the same settings, rotorkit version
-and rig files takes every finished step whose files are all there with their checksums, and
-runs the rest; a step whose files are missing or changed is run again, and with it every later
-step if the Table 1 step's updated parameters come out different.
+Nothing lost. After every step ``manifest.json`` is rewritten (a temporary file renamed over it)
+with the steps finished so far, each with its files' SHA-256 checksums. Ctrl-C stops the step in
+progress at its next safe point, after the simulation that is running (:mod:`.interrupts`: a Ctrl-C
+can then never be swallowed; a second Ctrl-C stops that simulation too, which hands back its
+partial record, which the step refuses), writes the manifest with ``interrupted: true`` and
+re-raises :class:`KeyboardInterrupt` (the command line exits with 130). A rerun into the same
+directory with the same settings, rotorkit version and rig files takes every finished step whose
+files are all there with their checksums, and runs the rest; a step whose files are missing or
+changed is run again, and with it every later step if the Table 1 step's updated parameters come
+out different.
 """
 
 from __future__ import annotations
@@ -154,25 +156,27 @@ def reproduce(out_dir, *, quick: bool = False, progress: bool = True,
     log(f"rotorkit reproduce: {'quick' if s.quick else 'full'} study -> {out}")
     name = ""
     try:
-        for i, (name, fn) in enumerate(todo, start=1):
-            if name in done:
-                steps.append(_restore(ctx, done[name]))
-                log(f"[{i}/{len(todo)}] {name}: taken from the earlier run (checksums verified)")
-                continue
-            log(f"[{i}/{len(todo)}] {name} ...")
-            t0 = time.perf_counter()
-            n_loads = len(ctx.loads)
-            with single_threaded_blas():  # small dense problems throughout (see rotorkit._threads)
-                res = fn(ctx)
-            res.seconds = time.perf_counter() - t0
-            res.summary["loads"] = ctx.loads[n_loads:]
-            if name == "table1" and old_params is not None and old_params != _jsonable(
-                    res.summary["parameters"]):
-                log("the updated parameters changed: running every later step again")
-                done = {}
-            steps.append(res)
-            _write_manifest(ctx, steps, time.perf_counter() - t_all, complete=False)
-            log(f"[{i}/{len(todo)}] {name} done in {res.seconds:.1f} s ({len(res.files)} files)")
+        with ctx.interrupt:  # Ctrl-C is recorded and raised at the study's safe points
+            for i, (name, fn) in enumerate(todo, start=1):
+                if name in done:
+                    steps.append(_restore(ctx, done[name]))
+                    log(f"[{i}/{len(todo)}] {name}: taken from the earlier run (checksums verified)")
+                    continue
+                ctx.interrupt.check(f"step {name}")
+                log(f"[{i}/{len(todo)}] {name} ...")
+                t0 = time.perf_counter()
+                n_loads = len(ctx.loads)
+                with single_threaded_blas():  # small dense problems throughout (see rotorkit._threads)
+                    res = fn(ctx)
+                res.seconds = time.perf_counter() - t0
+                res.summary["loads"] = ctx.loads[n_loads:]
+                if name == "table1" and old_params is not None and old_params != _jsonable(
+                        res.summary["parameters"]):
+                    log("the updated parameters changed: running every later step again")
+                    done = {}
+                steps.append(res)
+                _write_manifest(ctx, steps, time.perf_counter() - t_all, complete=False)
+                log(f"[{i}/{len(todo)}] {name} done in {res.seconds:.1f} s ({len(res.files)} files)")
     except KeyboardInterrupt:
         _write_manifest(ctx, steps, time.perf_counter() - t_all, complete=False, interrupted=name)
         log(f"interrupted during step {name!r}: {len(steps)} finished steps are in "

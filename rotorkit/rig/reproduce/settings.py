@@ -77,6 +77,10 @@ class ReproduceSettings:
         Diametral clearances of the clearance study and of the rocking-mode runs, m.
     unbalance_masses : tuple of float
         Unbalance masses of the unbalance study, kg (at the rig's hole radius).
+    spectrum_unbalance_masses : tuple of float
+        Smaller unbalance masses at which the 1180 rpm spectrum with the outer-race dent is
+        repeated, kg: where BPFO ranks among the lines as the rotating load shrinks (the seed's
+        66 g is the spectrum step itself).
     defects : tuple of str
         Defect study cases ("none", "outer", "inner").
     check_rpm : float
@@ -103,6 +107,7 @@ class ReproduceSettings:
     campbell_max_rpm: float = 2500.0
     clearances: tuple = (5e-6, 12.5e-6, 30e-6)
     unbalance_masses: tuple = (0.022, 0.066, 0.132)
+    spectrum_unbalance_masses: tuple = (0.0, 0.005, 0.011, 0.022, 0.033)
     defects: tuple = ("none", "outer", "inner")
     check_rpm: float = 900.0
     model_overrides: Mapping[str, float] = field(default_factory=lambda: dict(MODEL_OVERRIDES))
