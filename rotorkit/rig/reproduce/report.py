@@ -474,7 +474,7 @@ def _loads_table(a: Add, loads: list[dict]) -> None:
           "resultant swings through zero once per revolution and the ring floats in its clearance "
           "for part of it. Below, the load zone stays at the bottom; above, the reaction exceeds the "
           "static load and the load turns round the bearing without vanishing (the 1180 rpm holds). "
-          "The crossing speed rises as the unbalance falls (the reaction grows as m omega^2)"
+          "The crossing speed rises as the unbalance falls (the reaction grows as m e ω²)"
           + (f"; run-ups that never lose contact: {', '.join(held)}." if held else "."))
         a("")
 
