@@ -33,8 +33,9 @@ import pytest
 from rotorkit.cli import main
 from rotorkit.rig.reproduce import ReproduceSettings
 from rotorkit.rig.reproduce.context import CONTACT_LOST_N, study_system
-from rotorkit.rig.reproduce.run import _reusable, checksum, plan
+from rotorkit.rig.reproduce.run import _reusable, plan
 from rotorkit.rig.reproduce.settings import SEED_SPECTRUM_RPM
+from rotorkit.studies.files import file_sha256
 
 SEED_NUMERICAL = [28.36, 30.25, 45.82, 169.27, 174.65]
 SEED_EXPERIMENTAL = [27.21, 31.35, 44.72, 167.73, 174.48]
@@ -108,7 +109,7 @@ def test_a_rerun_resumes_from_the_finished_steps(out):
     assert m["steps"][0]["reused"] is True and not any(s["reused"] for s in m["steps"][1:])
     for s in m["steps"]:
         for f, h in s["checksums"].items():
-            assert checksum(out[0] / f) == h
+            assert file_sha256(out[0] / f) == h
 
 
 def test_damaged_results_are_not_trusted(out, tmp_path):

@@ -441,13 +441,12 @@ def _section_antialias(a: Add, step: StepResult) -> None:
 
 
 def _contact_text(rec: dict, j: int) -> str:
-    """Out-of-contact share of bearing ``j`` in one manifest record, with its speeds."""
-    frac = rec.get("out_of_contact_fraction", [0.0, 0.0])[j]
-    rpm = rec.get("out_of_contact_rpm", [None, None])[j]
-    if frac <= 0 or rpm is None:
+    """Out-of-contact share of bearing ``j`` in one load record, with its speeds when they vary."""
+    frac, rpm = rec["out_of_contact_fraction"][j], rec["out_of_contact_rpm"][j]
+    if rpm is None:
         return "-"
-    return f"{100 * frac:.2g} % ({rpm[0]:.0f}-{rpm[1]:.0f} rpm)" if rpm[1] - rpm[0] > 1 else \
-        f"{100 * frac:.2g} %"
+    speeds = f" ({rpm[0]:.0f}-{rpm[1]:.0f} rpm)" if rpm[1] - rpm[0] > 1 else ""
+    return f"{100 * frac:.2g} %{speeds}"
 
 
 def _loads_table(a: Add, loads: list[dict]) -> None:
@@ -462,10 +461,8 @@ def _loads_table(a: Add, loads: list[dict]) -> None:
     a("")
     a(md_table(pd.DataFrame(rows), ".0f"))
     a("")
-    lost = [r.get("out_of_contact_rpm", [None, None]) for r in loads]
-    spans = [v for pair in lost for v in pair if v is not None and v[1] - v[0] > 1]
-    held = [r["case"] for r in loads
-            if "run-up" in r["case"] and max(r.get("out_of_contact_fraction", [1.0, 1.0])) == 0]
+    spans = [v for r in loads for v in r["out_of_contact_rpm"] if v is not None and v[1] - v[0] > 1]
+    held = [r["case"] for r in loads if "run-up" in r["case"] and max(r["out_of_contact_fraction"]) == 0]
     if spans:
         lo = min(v[0] for v in spans)
         hi = max(v[1] for v in spans)

@@ -15,10 +15,8 @@ out different.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
-import os
 import platform
 import sys
 import time
@@ -30,6 +28,7 @@ import numpy as np
 from ..._threads import single_threaded_blas
 from ..._version import __version__
 from ...paths import data_dir
+from ...studies.files import atomic_write, file_sha256
 from ..model import default_rig
 from .antialias import step_antialias
 from .campbell import step_campbell_flexible, step_campbell_rigid
@@ -40,7 +39,7 @@ from .spectrum import step_spectrum
 from .studies import study_steps
 from .table1 import step_table1
 
-__all__ = ["checksum", "plan", "reproduce"]
+__all__ = ["plan", "reproduce"]
 
 _MANIFEST = "manifest.json"
 #: Inputs whose checksums a resumed run must share with the run it resumes.
@@ -59,19 +58,10 @@ def plan(settings: ReproduceSettings) -> list:
     ]
 
 
-def checksum(path: Path) -> str:
-    """SHA-256 of a file's bytes (hex)."""
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
 def _fingerprint(s: ReproduceSettings) -> dict:
     """What a resumed run must share with the run it resumes."""
     return {"rotorkit_version": __version__, "settings": _jsonable(asdict(s)),
-            "inputs": {name: checksum(data_dir() / name) for name in _INPUTS}}
+            "inputs": {name: file_sha256(data_dir() / name) for name in _INPUTS}}
 
 
 def _reusable(out: Path, s: ReproduceSettings, log) -> tuple[dict, dict | None]:
@@ -94,7 +84,7 @@ def _reusable(out: Path, s: ReproduceSettings, log) -> tuple[dict, dict | None]:
     for rec in old.get("steps", []):
         sums = rec.get("checksums", {})
         ok = set(sums) == set(rec.get("files", [])) and all(
-            (out / f).is_file() and checksum(out / f) == h for f, h in sums.items())
+            (out / f).is_file() and file_sha256(out / f) == h for f, h in sums.items())
         if ok:
             good[rec["name"]] = rec
         else:
@@ -207,7 +197,7 @@ def _write_manifest(ctx: Context, steps: list[StepResult], total: float, *, comp
         "updated_parameters": ctx.params,
         "steps": [{"name": x.name, "title": x.title, "seconds": round(x.seconds, 3),
                    "reused": x.reused, "files": x.files,
-                   "checksums": {f: checksum(ctx.out / f) for f in x.files},
+                   "checksums": {f: file_sha256(ctx.out / f) for f in x.files},
                    "summary": _jsonable(x.summary)} for x in steps],
         "min_bearing_loads": [{"step": x.name, **rec} for x in steps for rec in x.summary.get("loads", [])],
         "wall_time_s": round(total, 3),
@@ -217,9 +207,7 @@ def _write_manifest(ctx: Context, steps: list[StepResult], total: float, *, comp
         "model": "data/test_rig.toml (rotorkit's documented rig) + nonlinear 6205 contacts",
     }
     path = ctx.out / _MANIFEST
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(_jsonable(doc), indent=2), encoding="utf-8")
-    os.replace(tmp, path)
+    atomic_write(path, json.dumps(_jsonable(doc), indent=2).encode("utf-8"))
     return path
 
 

@@ -30,14 +30,13 @@ N_PEAKS = 15
 _SIDEBAND = re.compile(r"BPFO [+-] \d*x")
 
 
-def _ranking(sp, f1: float, orders: dict, hold, m_kg: float) -> dict:
-    """Where BPFO ranks among the strongest lines of ``sp`` below :data:`BAND_HZ`, with the
-    family's share of the five strongest and the hold's bearing loads (one row of the scan)."""
-    pk = peaks(sp, f1, orders, BAND_HZ, n=N_PEAKS)
+def _ranking(pk: pd.DataFrame, sp, bpfo_hz: float, hold, m_kg: float) -> dict:
+    """Where BPFO ranks among the strongest lines ``pk`` (:func:`.analysis.peaks` of ``sp``), with
+    the family's share of the five strongest and the hold's bearing loads (one row of the scan)."""
     ranks = pk.index[pk["label"] == "BPFO"].tolist()
     top = pk["label"].head(5)
     return {"unbalance_g": 1e3 * m_kg, "bpfo_rank": int(ranks[0]) + 1 if ranks else None,
-            "bpfo_amplitude": line_amplitude(sp, orders["BPFO"] * f1),
+            "bpfo_amplitude": line_amplitude(sp, bpfo_hz),
             "strongest_line": pk["label"].iloc[0], "strongest_amplitude": float(pk["amplitude"].iloc[0]),
             "bpfo_family_in_top5": int(sum("BPFO" in lab for lab in top)),
             "sidebands_in_top5": int(sum(bool(_SIDEBAND.search(lab)) for lab in top)),
@@ -51,7 +50,9 @@ def _unbalance_scan(ctx: Context, f1: float, orders: dict, main_row: dict) -> pd
     for m in ctx.s.spectrum_unbalance_masses:
         system, _ = ctx.system(rigid=False, defect="outer", unbalance_mass=m)
         hold = ctx.hold(system, SEED_SPECTRUM_RPM, f"1180 rpm hold, outer-race dent, {1e3 * m:g} g")
-        rows.append(_ranking(amplitude_spectrum(hold.signal, hold.result.fs), f1, orders, hold, m))
+        sp = amplitude_spectrum(hold.signal, hold.result.fs)
+        pk = peaks(sp, f1, orders, BAND_HZ, n=N_PEAKS)
+        rows.append(_ranking(pk, sp, orders["BPFO"] * f1, hold, m))
     return pd.DataFrame(rows).sort_values("unbalance_g", ignore_index=True)
 
 
@@ -76,26 +77,23 @@ def step_spectrum(ctx: Context) -> StepResult:
             "spectrum_1180_envelope.csv", st.files)
     dent = (ctx.model["defect_length"], ctx.model["defect_depth"])
     ctx.png(spectrum_figure(sp, env, pk, f1, float(f.bpfo), BAND_HZ, dent), "spectrum_1180.png", st.files)
-    scan = _unbalance_scan(ctx, f1, orders, _ranking(sp, f1, orders, hold, ctx.unbalance_mass))
-    ctx.csv(scan, "spectrum_1180_unbalance.csv", st.files)
+    main = _ranking(pk, sp, float(f.bpfo), hold, ctx.unbalance_mass)
+    ctx.csv(_unbalance_scan(ctx, f1, orders, main), "spectrum_1180_unbalance.csv", st.files)
     lines = family_lines(f1, orders, BAND_HZ)
-    bpfo_amp = line_amplitude(sp, f.bpfo)
-    ranks = pk.index[pk["label"] == "BPFO"].tolist()
     st.summary = {
         "bearing_static_load_N": [math.hypot(*v) for v in info["bearing_loads"]],
         "bearing_min_load_N": [float(v) for v in hold.min_load],
         "settle_s": hold.settle_s, "slow_mode": hold.slow_mode,
         "shaft_hz": f1, "bpfo_hz": float(f.bpfo), "band_hz": BAND_HZ,
-        "bpfo_amp": bpfo_amp,
+        "bpfo_amp": main["bpfo_amplitude"],
         "bpfo_snr_db": float(20 * math.log10(sp.amplitude[abs(sp.frequency_hz - f.bpfo).argmin()]
                                              / local_floor(sp, f.bpfo, lines))),
-        "bpfo_rank": int(ranks[0]) + 1 if ranks else None,
+        "bpfo_rank": main["bpfo_rank"],
         "amp_1x": line_amplitude(sp, f1),
         "top_lines": pk["label"].head(5).tolist(),
         "top_frequencies_hz": pk["frequency_hz"].head(5).round(2).tolist(),
-        "bpfo_family_in_top5": int(sum("BPFO" in lab for lab in pk["label"].head(5))),
+        "bpfo_family_in_top5": main["bpfo_family_in_top5"],
         "envelope_bpfo_amp": line_amplitude(env, f.bpfo),
         "defect_angle_deg": math.degrees(info["defect_angle"]),
-        "unbalance_g": 1e3 * ctx.unbalance_mass,
     }
     return st
