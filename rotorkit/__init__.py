@@ -44,7 +44,7 @@ _PUBLIC: dict[str, str] = {
     **dict.fromkeys(("BallBearingSupport", "Belt", "Bushing", "Disc", "Housing", "LinearBearing",
                      "PointMass", "Unbalance"), "rotorkit.rotor.elements"),
     **dict.fromkeys(("Modes", "critical_speeds"), "rotorkit.rotor.modal"),
-    **dict.fromkeys(("unbalance_response",), "rotorkit.rotor.response"),
+    **dict.fromkeys(("frequency_response", "unbalance_response"), "rotorkit.rotor.response"),
     **dict.fromkeys(("Shaft", "ShaftSection", "shear_coefficient"), "rotorkit.rotor.shaft"),
     **dict.fromkeys(("SimulationResult", "load_result"), "rotorkit.dynamics.result"),
     **dict.fromkeys(("SimulationDiverged", "simulate"), "rotorkit.dynamics.simulation"),

@@ -31,6 +31,7 @@ import pandas as pd
 import pytest
 
 from rotorkit.cli import main
+from rotorkit.rig.model import default_rig
 from rotorkit.rig.reproduce import ReproduceSettings
 from rotorkit.rig.reproduce.context import CONTACT_LOST_N, study_system
 from rotorkit.rig.reproduce.run import _reusable, plan
@@ -284,6 +285,52 @@ def test_spectrum_1180_unbalance_scan(out):
     lost = scan[scan[["min_load_a_N", "min_load_b_N"]].min(axis=1) < CONTACT_LOST_N]
     if len(lost):  # the report names the masses at which the bearings lose contact
         assert "lose contact once per revolution" in text
+
+
+def test_spectrum_1180_transfer_path_explains_the_rank_of_bpfo(out):
+    """The line amplitudes of the BPFO harmonics = the linear rig's accelerance from the contact
+    force pair x an excitation that a short dent makes flat across the harmonics: a rectangular
+    pulse of duration tau has Fourier coefficients ~ sinc(k f tau) (Randall & Antoni 2011)."""
+    path = csv(out, "spectrum_1180_transfer.csv")
+    s = summary(out, "spectrum_1180")
+    np.testing.assert_allclose(path["frequency_hz"], path["harmonic"] * s["bpfo_hz"], rtol=1e-8)
+    # the 1 mm dent is crossed in under a millisecond at 1180 rpm: 0.0426 rad at the cage's
+    # 2 pi FTF (FTF = 0.398 x 19.67 Hz for the 6205), 0.87 ms
+    assert s["defect_pulse_s"] == pytest.approx(0.0426 / (2 * np.pi * 0.3983 * 19.667), rel=0.02)
+    assert (path["pulse_relative"] > 0.85).all()
+    # the transfer path favours the harmonics near the second bending pair by an order of
+    # magnitude, and that is what sets the lines apart: the implied excitation is flat to 2x
+    assert path["gain_relative"].max() > 10
+    assert path["excitation_relative"].between(0.5, 2.0).all()
+    by_k = path.set_index("harmonic")
+    assert by_k.loc[1, "amplitude"] == pytest.approx(s["bpfo_amp"], rel=1e-8)
+    # the gains are the updated linear rig's accelerance from the pair (shaft at B, housing B)
+    rig = default_rig().build(manifest(out)["updated_parameters"])
+    shaft_b = f"n{rig.node_at(rig.bearings[1].position)}.uy"
+    gain = rig.frequency_response(path["frequency_hz"], {"h1.y": 1.0, shaft_b: -1.0}, "h1.y",
+                                  speed_rpm=SEED_SPECTRUM_RPM)["magnitude"]
+    np.testing.assert_allclose(path["gain"], gain, rtol=1e-6)
+    assert "Why the fundamental ranks low, in numbers" in (out[0] / "report.md").read_text()
+
+
+def test_spectrum_1180_defect_length_scan(out):
+    scan = csv(out, "spectrum_1180_defect_length.csv")
+    s = ReproduceSettings.quick_variant()
+    lengths = sorted(1e3 * v for v in (*s.spectrum_defect_lengths, 1e-3))
+    np.testing.assert_allclose(scan["defect_length_mm"], lengths)
+    by_mm = scan.set_index("defect_length_mm")
+    assert by_mm.loc[1.0, "bpfo_amplitude"] == pytest.approx(summary(out, "spectrum_1180")["bpfo_amp"],
+                                                             rel=1e-9)
+    # a longer dent unloads the balls for longer: the fundamental of a pulse train of width tau
+    # grows as tau sinc(BPFO tau), monotonic up to tau = 1 / (2 BPFO), a dent of about 8 mm here
+    assert np.all(np.diff(scan["bpfo_amplitude"]) > 0)
+    # a rigid 7.94 mm ball drops only R - sqrt(R^2 - L^2/4) = 2 um into a 0.25 mm dent (Sawalhi &
+    # Randall 2008): far weaker than the 1 mm dent it spans to the full 20 um
+    assert by_mm.loc[0.25, "bpfo_amplitude"] < 0.2 * by_mm.loc[1.0, "bpfo_amplitude"]
+    text = (out[0] / "report.md").read_text()
+    assert "The seed gives no size for its 'small bump'" in text
+    ranked = scan["bpfo_rank"].notna() & (scan["bpfo_rank"] <= 5)
+    assert ("At none of these lengths" in text) == (not ranked.any())
 
 
 def test_manifest_records_when_bearings_lose_contact(out):

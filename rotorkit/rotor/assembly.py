@@ -561,6 +561,13 @@ class Rotor:
 
         return unbalance_response(self, speeds_rpm, position, **kwargs)
 
+    def frequency_response(self, frequencies_hz, excitation, response: str,
+                           **kwargs) -> pd.DataFrame:
+        """Frequency response function: see :func:`rotorkit.rotor.response.frequency_response`."""
+        from .response import frequency_response
+
+        return frequency_response(self, frequencies_hz, excitation, response, **kwargs)
+
     def __repr__(self) -> str:
         kind = "rigid" if self.is_rigid else "flexible"
         return (

@@ -46,7 +46,8 @@ CONTACT_LOST_N = 1.0
 
 def study_system(settings: ReproduceSettings, params: Mapping[str, float] | None = None, *,
                  rigid: bool = False, clearance: float | None = None,
-                 unbalance_mass: float | None = None, defect: str = "none"):
+                 unbalance_mass: float | None = None, defect: str = "none",
+                 defect_length: float | None = None):
     """The seed's test rig on nonlinear ball bearings for one step or case of the study.
 
     Parameters
@@ -65,13 +66,15 @@ def study_system(settings: ReproduceSettings, params: Mapping[str, float] | None
     defect : {"none", "outer", "inner"}, optional
         A localized smooth dent on the disc-side bearing B, centred in its load zone (an
         inner-race one starts there at t = 0).
+    defect_length : float, optional
+        Circumferential length of that dent, m; default the model's ``defect_length``.
 
     Returns
     -------
     (system, info) : RotorBearingSystem, dict
         ``info``: ``rotor`` (the FE rotor), ``bearing_loads`` ((2, 2) static force of the shaft on
-        each outer ring of the healthy rig, N, with gravity and belt pull), ``defect_angle`` (rad)
-        when a defect is set.
+        each outer ring of the healthy rig, N, with gravity and belt pull), ``defect_angle`` and
+        ``defect_width`` (its centre and angular width on the race, rad) when a defect is set.
     """
     if defect not in STUDY_DEFECTS:
         raise ValueError(f"defect = {defect!r} is not one of {STUDY_DEFECTS}")
@@ -84,9 +87,11 @@ def study_system(settings: ReproduceSettings, params: Mapping[str, float] | None
     zones = rig_load_zones(system)
     info = {"rotor": system.rotor, "bearing_loads": zones[["fx", "fy"]].to_numpy()}
     if defect != "none":
-        d = defect_in_load_zone(system, 1, defect, v["defect_length"], v["defect_depth"], zones=zones)
+        length = v["defect_length"] if defect_length is None else defect_length
+        d = defect_in_load_zone(system, 1, defect, length, v["defect_depth"], zones=zones)
         system = system.with_defects({system.bearings[1].index: [d]})
         info["defect_angle"] = d.angle
+        info["defect_width"] = d.width
     if not rigid:
         system = system.reduce(v["max_frequency"])
     return system, info

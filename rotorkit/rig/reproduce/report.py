@@ -287,11 +287,80 @@ def _section_spectrum(a: Add, ctx: Context, step: StepResult) -> None:
       + "Above a few hundred hertz the impacts ring the rig's higher modes, where the seed's correlation "
         "with its measurement also fades.")
     a("")
+    _transfer_text(a, pd.read_csv(ctx.out / "spectrum_1180_transfer.csv"), ss_["defect_pulse_s"])
     _unbalance_scan_text(a, pd.read_csv(ctx.out / "spectrum_1180_unbalance.csv"))
+    _defect_length_text(a, pd.read_csv(ctx.out / "spectrum_1180_defect_length.csv"))
     a("![spectrum at 1180 rpm](spectrum_1180.png)  ")
     a("Files: [spectrum_1180.csv](spectrum_1180.csv), [spectrum_1180_peaks.csv](spectrum_1180_peaks.csv), "
       "[spectrum_1180_envelope.csv](spectrum_1180_envelope.csv), "
-      "[spectrum_1180_unbalance.csv](spectrum_1180_unbalance.csv).")
+      "[spectrum_1180_unbalance.csv](spectrum_1180_unbalance.csv), "
+      "[spectrum_1180_transfer.csv](spectrum_1180_transfer.csv), "
+      "[spectrum_1180_defect_length.csv](spectrum_1180_defect_length.csv).")
+    a("")
+
+
+def _transfer_text(a: Add, path: pd.DataFrame, pulse_s: float) -> None:
+    """Each BPFO harmonic split into the linear transfer path and the dent's excitation."""
+    exc = path["excitation_relative"]
+    a("Why the fundamental ranks low, in numbers (`spectrum_1180_transfer.csv`): the accelerance of the "
+      "linear rig from a vertical contact-force pair at bearing B (shaft against housing) to the recorded "
+      "housing acceleration, at each harmonic, and the line amplitude divided by it, the excitation the "
+      f"dent supplied. The dent is crossed in {pulse_s * 1e3:.2f} ms, much shorter than the ball-pass "
+      "period, so its pulse train excites all these harmonics about equally (`pulse_relative`, a "
+      "rectangular pulse; Randall & Antoni 2011):")
+    a("")
+    cols = {"harmonic": "k", "frequency_hz": "k BPFO [Hz]", "amplitude": "line [m/s²]",
+            "gain": "transfer [(m/s²)/N]", "gain_relative": "transfer / BPFO's",
+            "excitation_N": "excitation [N]", "excitation_relative": "excitation / BPFO's",
+            "pulse_relative": "short pulse / BPFO's"}
+    a(md_table(path[list(cols)].rename(columns=cols), ".3g"))
+    a("")
+    top = path.loc[path["gain_relative"].idxmax()]
+    a(f"The transfer path alone raises {int(top['harmonic'])} BPFO {top['gain_relative']:.0f}-fold "
+      "over the fundamental, while the excitation the simulation implies stays within "
+      f"{exc.min():.2f}-{exc.max():.2f} of the fundamental's: the harmonics outrank BPFO because "
+      "they fall near the rig's second bending pair (modes 4 and 5 of Table 1, which the updated "
+      "rig places where the seed measured them), not because the dent excites them more. The same "
+      "holds for the raw spectra of real bearings: a short defect's line spectrum is shaped by the "
+      "machine's transfer path, which is why bearing diagnosis reads the envelope spectrum rather "
+      "than the raw one (Randall & Antoni 2011, MSSP 25, 485-520).")
+    a("")
+
+
+def _scan_table(scan: pd.DataFrame, key: str, key_label: str) -> str:
+    """A scan of the 1180 rpm hold (:func:`rotorkit.rig.reproduce.spectrum`) as a Markdown table."""
+    cols = {key: key_label, "bpfo_rank": "BPFO rank", "bpfo_amplitude": "BPFO [m/s²]",
+            "bpfo_snr_db": "BPFO over floor [dB]",
+            "strongest_line": "strongest line", "strongest_amplitude": "its amplitude [m/s²]",
+            "bpfo_family_in_top5": "BPFO family in top 5", "sidebands_in_top5": "±kx sidebands in top 5",
+            "min_load_a_N": "min load A [N]", "min_load_b_N": "min load B [N]"}
+    tab = scan[list(cols)].rename(columns=cols)
+    tab["BPFO rank"] = [("" if pd.isna(r) else f"{int(r)}") for r in scan["bpfo_rank"]]
+    return md_table(tab, ".3g")
+
+
+def _defect_length_text(a: Add, scan: pd.DataFrame) -> None:
+    """The 1180 rpm spectrum at 66 g with dents of other lengths: BPFO's rank."""
+    rank = scan["bpfo_rank"]
+    in_top = scan.loc[rank.notna() & (rank <= 5), "defect_length_mm"]
+    lo, hi = scan["defect_length_mm"].min(), scan["defect_length_mm"].max()
+    a(f"The seed gives no size for its 'small bump'. The same hold at 66 g with dents from {lo:g} to "
+      f"{hi:g} mm long, 20 µm deep (`spectrum_1180_defect_length.csv`):")
+    a("")
+    a(_scan_table(scan, "defect_length_mm", "dent length [mm]"))
+    a("")
+    amp = scan["bpfo_amplitude"]
+    seen = scan.loc[scan["bpfo_snr_db"] >= 10.0, "defect_length_mm"]
+    a("A longer dent is struck harder, and so are its harmonics (BPFO grows "
+      f"{amp.iloc[-1] / amp.iloc[0]:.0f}-fold from {lo:g} to {hi:g} mm). "
+      + (f"BPFO itself is among the five strongest lines at {', '.join(f'{g:g}' for g in in_top)} mm. "
+         if len(in_top) else
+         "At none of these lengths, which span the rig file's plausible range, is BPFO itself among the "
+         "five strongest lines: with the seed's 66 g and this rig's transfer path that criterion is out "
+         "of reach for a localized outer-race dent. ")
+      + "BPFO stands at least 10 dB over its floor (visible, as the seed says) "
+      + ("at every length." if len(seen) == len(scan) else
+         f"at {', '.join(f'{g:g}' for g in seen)} mm." if len(seen) else "at none of them."))
     a("")
 
 
@@ -303,13 +372,7 @@ def _unbalance_scan_text(a: Add, scan: pd.DataFrame) -> None:
     a("The same hold at smaller unbalance masses (`spectrum_1180_unbalance.csv`; rank among the "
       "15 strongest lines below 300 Hz, blank: not among them):")
     a("")
-    cols = {"unbalance_g": "unbalance [g]", "bpfo_rank": "BPFO rank", "bpfo_amplitude": "BPFO [m/s²]",
-            "strongest_line": "strongest line", "strongest_amplitude": "its amplitude [m/s²]",
-            "bpfo_family_in_top5": "BPFO family in top 5", "sidebands_in_top5": "±kx sidebands in top 5",
-            "min_load_a_N": "min load A [N]", "min_load_b_N": "min load B [N]"}
-    tab = scan[list(cols)].rename(columns=cols)
-    tab["BPFO rank"] = [("" if pd.isna(r) else f"{int(r)}") for r in scan["bpfo_rank"]]
-    a(md_table(tab, ".3g"))
+    a(_scan_table(scan, "unbalance_g", "unbalance [g]"))
     a("")
     a("BPFO itself " + (f"is among the five strongest lines only at {', '.join(f'{g:g}' for g in in_top)} g"
                         if len(in_top) else "is among the five strongest lines at none of these masses")

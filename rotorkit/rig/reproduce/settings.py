@@ -81,6 +81,10 @@ class ReproduceSettings:
         Smaller unbalance masses at which the 1180 rpm spectrum with the outer-race dent is
         repeated, kg: where BPFO ranks among the lines as the rotating load shrinks (the seed's
         66 g is the spectrum step itself).
+    spectrum_defect_lengths : tuple of float
+        Other lengths of the outer-race dent at which the 1180 rpm spectrum (66 g) is repeated,
+        m, over the rig file's plausible range (0.1-5 mm): does a longer dent, crossed in a
+        larger part of the ball-pass period, raise BPFO itself among the lines?
     defects : tuple of str
         Defect study cases ("none", "outer", "inner").
     check_rpm : float
@@ -108,6 +112,7 @@ class ReproduceSettings:
     clearances: tuple = (5e-6, 12.5e-6, 30e-6)
     unbalance_masses: tuple = (0.022, 0.066, 0.132)
     spectrum_unbalance_masses: tuple = (0.0, 0.005, 0.011, 0.022, 0.033)
+    spectrum_defect_lengths: tuple = (0.25e-3, 2.5e-3, 5.0e-3)
     defects: tuple = ("none", "outer", "inner")
     check_rpm: float = 900.0
     model_overrides: Mapping[str, float] = field(default_factory=lambda: dict(MODEL_OVERRIDES))
