@@ -34,7 +34,7 @@ from rotorkit.cli import main
 from rotorkit.rig.model import default_rig
 from rotorkit.rig.reproduce import ReproduceSettings
 from rotorkit.rig.reproduce.context import CONTACT_LOST_N, study_system
-from rotorkit.rig.reproduce.run import _reusable, plan
+from rotorkit.rig.reproduce.run import _reusable, code_sha256, plan
 from rotorkit.rig.reproduce.settings import SEED_SPECTRUM_RPM
 from rotorkit.studies.files import file_sha256
 
@@ -128,6 +128,14 @@ def test_damaged_results_are_not_trusted(out, tmp_path):
     assert any("table1" in m for m in messages)
     other = ReproduceSettings(runup_duration=7.0, quick=True)  # another study: nothing reused
     assert _reusable(d, other, messages.append)[0] == {}
+    # results computed by other code (same version number, one source file changed) are not reused
+    m = json.loads((d / "manifest.json").read_text())
+    assert m["fingerprint"]["code_sha256"] == code_sha256()
+    m["fingerprint"]["code_sha256"] = "0" * 64
+    (d / "manifest.json").write_text(json.dumps(m))
+    messages.clear()
+    assert _reusable(d, ReproduceSettings.quick_variant(), messages.append)[0] == {}
+    assert any("source of rotorkit" in msg for msg in messages)
 
 
 def test_cli_prints_progress_per_step_and_simulation(out):

@@ -7,7 +7,8 @@ progress at its next safe point, after the simulation that is running (:mod:`.in
 can then never be swallowed; a second Ctrl-C stops that simulation too, which hands back its
 partial record, which the step refuses), writes the manifest with ``interrupted: true`` and
 re-raises :class:`KeyboardInterrupt` (the command line exits with 130). A rerun into the same
-directory with the same settings, rotorkit version and rig files takes every finished step whose
+directory with the same settings, rotorkit version and source code, and rig files takes every
+finished step whose
 files are all there with their checksums, and runs the rest; a step whose files are missing or
 changed is run again, and with it every later step if the Table 1 step's updated parameters come
 out different.
@@ -15,12 +16,14 @@ out different.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import platform
 import sys
 import time
 from dataclasses import asdict
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -39,7 +42,7 @@ from .spectrum import step_spectrum
 from .studies import study_steps
 from .table1 import step_table1
 
-__all__ = ["plan", "reproduce"]
+__all__ = ["code_sha256", "plan", "reproduce"]
 
 _MANIFEST = "manifest.json"
 #: Inputs whose checksums a resumed run must share with the run it resumes.
@@ -58,9 +61,23 @@ def plan(settings: ReproduceSettings) -> list:
     ]
 
 
+@cache
+def code_sha256() -> str:
+    """SHA-256 over the source of the installed rotorkit package (every ``.py`` file, by its path
+    inside the package): a step computed by other code is not taken over, even where the version
+    number is the same (a working copy between releases)."""
+    root = Path(__file__).resolve().parents[2]
+    h = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        if "__pycache__" not in path.parts:
+            h.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
 def _fingerprint(s: ReproduceSettings) -> dict:
     """What a resumed run must share with the run it resumes."""
-    return {"rotorkit_version": __version__, "settings": _jsonable(asdict(s)),
+    return {"rotorkit_version": __version__, "code_sha256": code_sha256(),
+            "settings": _jsonable(asdict(s)),
             "inputs": {name: file_sha256(data_dir() / name) for name in _INPUTS}}
 
 
@@ -76,7 +93,8 @@ def _reusable(out: Path, s: ReproduceSettings, log) -> tuple[dict, dict | None]:
         log("manifest.json of an earlier run is unreadable: running every step")
         return {}, None
     if old.get("fingerprint") != _fingerprint(s):
-        log("manifest.json is from another version, settings or rig file: running every step")
+        log("manifest.json is from another version or source of rotorkit, other settings or rig "
+            "files: running every step")
         return {}, None
     params = next((r["summary"].get("parameters") for r in old.get("steps", []) if r.get("name") == "table1"),
                   None)
