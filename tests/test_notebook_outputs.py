@@ -6,6 +6,7 @@ or not end with such a call. Checked statically on the committed notebooks (no k
 from __future__ import annotations
 
 import ast
+import json
 from pathlib import Path
 
 import nbformat
@@ -55,3 +56,16 @@ def test_the_check_sees_a_stray_label(tmp_path):
     path = tmp_path / "probe.ipynb"
     nbformat.write(nb, path)
     assert stray_repr_cells(path) == [0]
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_every_cell_has_an_id_and_the_notebook_validates(path):
+    """nbformat 4.5 cells carry an ``id`` (a missing one is a warning now, an error in future
+    nbformat versions)."""
+    raw = json.loads(path.read_text(encoding="utf-8"))
+    assert (raw["nbformat"], raw["nbformat_minor"]) >= (4, 5)
+    missing = [i for i, c in enumerate(raw["cells"]) if not c.get("id")]
+    assert not missing, f"{path.name}: cells {missing} have no id"
+    ids = [c["id"] for c in raw["cells"]]
+    assert len(set(ids)) == len(ids), f"{path.name}: duplicate cell ids"
+    nbformat.validate(nbformat.reads(path.read_text(encoding="utf-8"), as_version=4))
