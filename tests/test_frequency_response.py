@@ -54,6 +54,27 @@ def test_rigid_symmetric_rotor_matches_jeffcott_receptance():
     assert cross["magnitude"].max() < 1e-12 * np.abs(hy * w**2).max()
 
 
+def test_modal_damping_gives_the_sdof_peak():
+    """A translation mode of the rigid symmetric rotor is one degree of freedom: with damping
+    ratio zeta its receptance at resonance is 1 / (2 i zeta k_total) (Ewins 2000, sec. 2.2)."""
+    kx, ky, zeta = 1e6, 6e5, 0.02
+    shaft = Shaft([ShaftSection(0.6, 0.04, n_elements=6)])
+    disc = Disc.from_geometry(0.3, 0.2, 0.03)
+    rotor = Rotor(shaft, [disc], [LinearBearing(0.1, kx, ky), LinearBearing(0.5, kx, ky)]).rigid()
+    m = shaft.mass + disc.mass
+    centre = f"n{rotor.node_at(0.3)}.ux"
+    fn = math.sqrt(2 * kx / m) / (2 * math.pi)
+    h = _complex(frequency_response(rotor, [fn], centre, centre, quantity="receptance",
+                                    modal_damping=zeta))[0]
+    assert h == pytest.approx(1 / (2j * zeta * 2 * kx), rel=1e-8)
+    # every mode gets the ratio: the half-power bandwidth of the peak is 2 zeta fn
+    f = np.linspace(0.9 * fn, 1.1 * fn, 4001)
+    mag = frequency_response(rotor, f, centre, centre, quantity="receptance",
+                             modal_damping=zeta)["magnitude"].to_numpy()
+    band = f[mag >= mag.max() / math.sqrt(2)]
+    assert (band[-1] - band[0]) / fn == pytest.approx(2 * zeta, rel=0.01)
+
+
 def test_static_receptance_of_a_beam_on_two_supports():
     length, d, k = 1.0, 0.02, 1e9
     shaft = Shaft([ShaftSection(length, d, n_elements=10)])
@@ -122,6 +143,8 @@ def test_resonance_of_the_frf_is_the_modal_frequency():
     ({"excitation": {"n1.ux": math.inf}}, r"excitation weight of 'n1.ux'"),
     ({"quantity": "compliance"}, r"quantity = 'compliance' is not one of"),
     ({"speed_rpm": math.nan}, r"speed_rpm"),
+    ({"modal_damping": 1.0}, r"modal_damping = 1.0 is out of range; valid range: 0 <= modal_damping < 1"),
+    ({"modal_damping": -0.01}, r"modal_damping = -0.01 is out of range"),
 ])
 def test_bad_input_names_the_parameter(kwargs, match):
     args = {"frequencies_hz": [10.0], "excitation": "n1.ux", "response": "n1.ux"} | kwargs

@@ -32,11 +32,12 @@ from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
+import scipy.linalg
 
 from .._validation import check_finite, check_finite_array, check_on_shaft, describe
 from ..units import rpm_to_rad_s
 
-__all__ = ["FRF_QUANTITIES", "frequency_response", "unbalance_response"]
+__all__ = ["FRF_QUANTITIES", "frequency_response", "modal_damping_matrix", "unbalance_response"]
 
 #: The power of (i omega) each kind of frequency response function carries, and its unit.
 FRF_QUANTITIES: dict[str, tuple[int, str]] = {
@@ -151,8 +152,23 @@ def _unit_load(rotor, excitation) -> np.ndarray:
     return f
 
 
+def modal_damping_matrix(m: np.ndarray, k: np.ndarray, damping_ratio: float) -> np.ndarray:
+    """Damping matrix that gives every undamped mode of (``m``, ``k``) the ratio ``damping_ratio``.
+
+    With the mass-normalised modes ``Phi`` (``Phi^T M Phi = I``, ``Phi^T K Phi = diag(w^2)``),
+    ``C = M Phi diag(2 zeta w) Phi^T M`` (Craig & Kurdila, *Fundamentals of Structural Dynamics*,
+    2006, sec. 10.3): modal damping, exact for a system without gyroscopic coupling; rigid-body
+    modes (w = 0) stay undamped.
+    """
+    w2, phi = scipy.linalg.eigh(k, m)
+    w = np.sqrt(np.clip(w2, 0.0, None))
+    mp = m @ phi
+    return (mp * (2.0 * damping_ratio * w)) @ mp.T
+
+
 def frequency_response(rotor, frequencies_hz, excitation, response: str, *,
-                       speed_rpm: float = 0.0, quantity: str = "accelerance") -> pd.DataFrame:
+                       speed_rpm: float = 0.0, quantity: str = "accelerance",
+                       modal_damping: float = 0.0) -> pd.DataFrame:
     """Frequency response function of the linear rotor at spin speed ``speed_rpm``.
 
     Parameters
@@ -174,6 +190,11 @@ def frequency_response(rotor, frequencies_hz, excitation, response: str, *,
         Spin speed, rpm (finite); sets the gyroscopic and circulatory terms. Default 0.
     quantity : {"accelerance", "mobility", "receptance"}, optional
         Default "accelerance", (m/s^2)/N, as an accelerometer measures it.
+    modal_damping : float, optional
+        Damping ratio added to every undamped mode at rest (:func:`modal_damping_matrix`), on
+        top of the rotor's own ``C``; in [0, 1). Default 0. A rotor whose supports carry no
+        damping (a model updated on natural frequencies) needs it for finite resonance peaks:
+        0.01-0.05 is typical of bolted machine structures (Ewins 2000, sec. 2.3).
 
     Returns
     -------
@@ -201,6 +222,9 @@ def frequency_response(rotor, frequencies_hz, excitation, response: str, *,
         raise ValueError(f"response = {response!r} is not one of the rotor's freedoms "
                          f"({labels[0]!r} ... {labels[-1]!r}, see Rotor.dof_labels())")
     spin = rpm_to_rad_s(check_finite("speed_rpm", speed_rpm, "rpm"))
+    zeta = check_finite("modal_damping", modal_damping, "(ratio)")
+    if not 0.0 <= zeta < 1.0:
+        raise ValueError(f"modal_damping = {zeta!r} is out of range; valid range: 0 <= modal_damping < 1")
     power = FRF_QUANTITIES[quantity][0]
     mats = rotor.matrices()
     load = _unit_load(rotor, excitation)
@@ -211,6 +235,8 @@ def frequency_response(rotor, frequencies_hz, excitation, response: str, *,
     f_gen = (mats.T.T @ load)[sel]
     row = mats.T[labels.index(response), sel]
     stiff = k + spin * kw
+    if zeta > 0.0:
+        c = c + modal_damping_matrix(m, k, zeta)
     damp = c + spin * g
     h = np.empty(len(freqs), dtype=complex)
     for i, fr in enumerate(freqs):
