@@ -59,10 +59,11 @@ def bpfo_transfer_path(rotor, bearing: int, output: str, speed_rpm: float, bpfo_
     gives the accelerance ``G_k`` from that force pair to the recorded freedom at each harmonic
     ``k BPFO`` (:func:`rotorkit.rotor.response.frequency_response`, undamped: valid away from the
     natural frequencies). The simulated line amplitude ``A_k`` over ``|G_k|`` is the excitation
-    the dent supplied, N. For comparison, a dent struck for ``pulse_s`` per ball passage (a
-    rectangular pulse, the least smooth: its harmonics fall fastest) has Fourier coefficients in
-    the ratio ``sinc(k BPFO tau) / sinc(BPFO tau)`` (Randall & Antoni 2011, MSSP 25, 485-520:
-    a short impulse train has a flat line spectrum up to about 1 / tau).
+    the dent supplied, N. For comparison, a ball unloaded for ``pulse_s`` at every passage (a
+    rectangular pulse train) has Fourier coefficients in the ratio
+    ``sinc(k BPFO tau) / sinc(BPFO tau)``: a train of pulses much shorter than its period has a
+    flat line spectrum up to about 1 / tau (Randall & Antoni 2011, MSSP 25, 485-520). Entry and
+    exit impulses alone would give ``cos(pi k BPFO tau)``, a little lower at the same ``tau``.
 
     Parameters
     ----------
