@@ -113,6 +113,15 @@ def test_reciprocity_at_rest_and_with_gyroscopic_coupling():
     assert np.abs(fwd - same).max() > 0.1 * np.abs(fwd).max()  # the spin breaks plain reciprocity
 
 
+def test_columns_match_an_estimated_frf():
+    from rotorkit.signals.frf import FRF
+    h = frequency_response(overhung_rotor(), [10.0, 200.0], "n16.ux", "n16.ux")
+    est = FRF(np.array([1.0]), np.array([1j]), np.array([1.0]), "H1", 1).to_dataframe()
+    assert list(h.columns) == [c for c in est.columns if c != "coherence"]
+    z = _complex(h)
+    assert h["phase_deg"].to_numpy() == pytest.approx(np.degrees(np.angle(z)))
+
+
 def test_force_pair_is_the_difference_of_point_forces():
     rig = default_rig().build({})
     shaft_b = f"n{rig.node_at(rig.bearings[1].position)}.uy"
@@ -161,3 +170,27 @@ def test_free_torsion_at_rest_is_refused_not_returned():
     assert frequency_response(rotor, [0.0], "n16.ux", "n16.ux", quantity="receptance")[
         "real"].iloc[0] > 0
     assert rk.frequency_response is frequency_response
+
+
+def test_plot_frf_lays_a_model_over_a_test():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from rotorkit.plotting.signals import plot_frf
+
+    f = np.linspace(1.0, 300.0, 300)
+    model = frequency_response(overhung_rotor(), f, "n16.ux", "n16.ux", modal_damping=0.02)
+    fig, ax = plt.subplots()
+    plot_frf(model, ax)
+    line = ax.get_lines()[0]
+    assert line.get_label() == "model"
+    np.testing.assert_allclose(line.get_ydata(), model["magnitude"])
+    plot_frf(model, ax, quantity="phase", label="model, phase")
+    np.testing.assert_allclose(ax.get_lines()[1].get_ydata(), model["phase_deg"])
+    with pytest.raises(ValueError, match="a model's frequency response has none"):
+        plot_frf(model, ax, quantity="coherence")
+    with pytest.raises(ValueError, match=r"result has no column\(s\) \['imag', 'real'\]"):
+        plot_frf(model[["frequency_hz", "magnitude"]], ax)
+    plt.close(fig)

@@ -263,21 +263,42 @@ def plot_kurtogram(result: Any, ax: Axes | None = None) -> Axes:
     return ax
 
 
+def _frf_arrays(result: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, str]:
+    """Frequencies, complex H, coherence (None for a model) and a label of an :class:`FRF` or of a
+    model's :func:`rotorkit.rotor.response.frequency_response` table."""
+    if isinstance(result, pd.DataFrame):
+        missing = {"frequency_hz", "real", "imag"} - set(result.columns)
+        if missing:
+            raise ValueError(f"result has no column(s) {sorted(missing)}: give an FRF from "
+                             "rotorkit.signals.frf or a table from Rotor.frequency_response")
+        h = result["real"].to_numpy() + 1j * result["imag"].to_numpy()
+        coh = result["coherence"].to_numpy() if "coherence" in result else None
+        return result["frequency_hz"].to_numpy(), h, coh, "model"
+    return result.frequency_hz, result.h, result.coherence, result.estimator
+
+
 def plot_frf(result: Any, ax: Axes | None = None, *, quantity: str = "magnitude",
-             unit: str = "(m/s^2)/N", modes: pd.DataFrame | None = None) -> Axes:
-    """One panel of an :class:`FRF`: ``quantity`` is "magnitude" (log scale), "phase" (deg) or
-    "coherence"; identified modes (a DataFrame with ``frequency_hz``) are marked."""
+             unit: str = "(m/s^2)/N", modes: pd.DataFrame | None = None,
+             label: str | None = None) -> Axes:
+    """One panel of an :class:`FRF` (or of a model's :meth:`Rotor.frequency_response` table, to
+    lay model and test over each other): ``quantity`` is "magnitude" (log scale), "phase" (deg)
+    or "coherence" (a test's only); identified modes (a DataFrame with ``frequency_hz``) are
+    marked. ``label`` names the curve (default the estimator, or "model")."""
     ax = _ax(ax)
-    f = result.frequency_hz
+    f, h, coherence, default = _frf_arrays(result)
+    name = default if label is None else label
     if quantity == "magnitude":
-        ax.semilogy(f, np.abs(result.h), label=result.estimator)
+        ax.semilogy(f, np.abs(h), label=name)
         ax.set_ylabel(f"|H| [{unit}]")
     elif quantity == "phase":
-        ax.plot(f, np.degrees(np.angle(result.h)))
+        ax.plot(f, np.degrees(np.angle(h)), label=name)
         ax.set_ylabel("phase [deg]")
         ax.set_ylim(-180.0, 180.0)
     elif quantity == "coherence":
-        ax.plot(f, result.coherence)
+        if coherence is None:
+            raise ValueError("quantity = 'coherence' needs a measured FRF (rotorkit.signals.frf); "
+                             "a model's frequency response has none")
+        ax.plot(f, coherence, label=name)
         ax.set_ylabel("coherence [-]")
         ax.set_ylim(0.0, 1.05)
     else:

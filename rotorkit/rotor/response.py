@@ -200,7 +200,9 @@ def frequency_response(rotor, frequencies_hz, excitation, response: str, *,
     -------
     DataFrame
         ``frequency_hz``, ``real``, ``imag``, ``magnitude`` (in the unit of ``quantity``,
-        :data:`FRF_QUANTITIES`) and ``phase`` (rad) of the response per unit excitation.
+        :data:`FRF_QUANTITIES`) and ``phase_deg`` (deg) of the response per unit excitation: the
+        columns of :meth:`rotorkit.signals.frf.FRF.to_dataframe` (an FRF estimated from a test)
+        without its coherence, so model and measurement compare column by column.
 
     Examples
     --------
@@ -254,4 +256,4 @@ def frequency_response(rotor, frequencies_hz, excitation, response: str, *,
                 "frequency (add damping or move the frequency)") from None
         h[i] = (1j * w) ** power * (row @ q)
     return pd.DataFrame({"frequency_hz": freqs, "real": h.real, "imag": h.imag,
-                         "magnitude": np.abs(h), "phase": np.angle(h)})
+                         "magnitude": np.abs(h), "phase_deg": np.degrees(np.angle(h))})
