@@ -318,7 +318,9 @@ def test_spectrum_1180_transfer_path_explains_the_rank_of_bpfo(out):
     gain = rig.frequency_response(path["frequency_hz"], {"h1.y": 1.0, shaft_b: -1.0}, "h1.y",
                                   speed_rpm=SEED_SPECTRUM_RPM)["magnitude"]
     np.testing.assert_allclose(path["gain"], gain, rtol=1e-6)
-    assert "Why the fundamental ranks low, in numbers" in (out[0] / "report.md").read_text()
+    text = (out[0] / "report.md").read_text()
+    assert "Why the fundamental ranks low, in numbers" in text
+    assert "(spectrum_1180_transfer.png)" in text and (out[0] / "spectrum_1180_transfer.png").is_file()
 
 
 def test_spectrum_1180_defect_length_scan(out):

@@ -27,6 +27,7 @@ __all__ = [
     "spectrum_figure",
     "study_figure",
     "table1_figure",
+    "transfer_figure",
 ]
 
 #: Colour range of the waterfalls, dB.
@@ -262,6 +263,29 @@ def spectrum_figure(sp, env, peaks: pd.DataFrame, f1: float, bpfo_hz: float, ban
     for a in axs[:, 0]:
         a.set_xlabel("frequency [Hz]")
         a.set_ylabel(f"amplitude [{ACC}]")
+    fig.tight_layout()
+    return fig
+
+
+def transfer_figure(path: pd.DataFrame) -> Figure:
+    """Each BPFO harmonic's line amplitude split into the rig's transfer path and the dent's
+    excitation, both relative to the fundamental's (:func:`.spectrum.bpfo_transfer_path`)."""
+    fig, axs = _axes(figsize=(8, 4))
+    ax = axs[0, 0]
+    k = path["harmonic"].to_numpy()
+    ax.semilogy(k, path["gain_relative"], "o-", color="tab:blue", lw=2, ms=8,
+                label="transfer path: the rig's accelerance")
+    ax.semilogy(k, path["excitation_relative"], "s-", color="tab:red", lw=2, ms=8,
+                label="excitation the dent supplied")
+    ax.semilogy(k, path["pulse_relative"], "--", color="0.4", label="short rectangular pulse train")
+    ax.axhline(1.0, color="0.8", lw=0.8, zorder=0)
+    ax.set_xticks(k, [f"{int(i)} BPFO\n{fr:.0f} Hz" for i, fr in zip(k, path["frequency_hz"], strict=True)])
+    top = max(float(path["gain_relative"].max()), float(path["excitation_relative"].max()))
+    ax.set_ylim(0.3, 3.0 * top)
+    ax.set_ylabel("relative to the fundamental's")
+    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title(f"BPFO harmonics at {SEED_SPECTRUM_RPM:g} rpm: line amplitude = transfer path × "
+                 "excitation", fontsize=9)
     fig.tight_layout()
     return fig
 

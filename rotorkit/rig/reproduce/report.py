@@ -315,6 +315,8 @@ def _transfer_text(a: Add, path: pd.DataFrame, pulse_s: float) -> None:
             "pulse_relative": "short pulse / BPFO's"}
     a(md_table(path[list(cols)].rename(columns=cols), ".3g"))
     a("")
+    a("![transfer path and excitation](spectrum_1180_transfer.png)")
+    a("")
     top = path.loc[path["gain_relative"].idxmax()]
     a(f"The transfer path alone raises {int(top['harmonic'])} BPFO {top['gain_relative']:.0f}-fold "
       "over the fundamental, while the excitation the simulation implies stays within "

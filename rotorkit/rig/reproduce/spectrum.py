@@ -20,7 +20,7 @@ from ...bearings.kinematics import defect_frequencies
 from ...signals import amplitude_spectrum, envelope_spectrum
 from .analysis import family_lines, line_amplitude, local_floor, peaks
 from .context import Context
-from .figures import spectrum_figure
+from .figures import spectrum_figure, transfer_figure
 from .settings import SEED_SPECTRUM_RPM, StepResult
 
 __all__ = ["BAND_HZ", "bpfo_transfer_path", "step_spectrum"]
@@ -149,6 +149,7 @@ def step_spectrum(ctx: Context) -> StepResult:
     path = bpfo_transfer_path(ctx.linear_rotor(), 1, ctx.s.output, SEED_SPECTRUM_RPM, float(f.bpfo),
                               pulse_s, sp)
     ctx.csv(path, "spectrum_1180_transfer.csv", st.files)
+    ctx.png(transfer_figure(path), "spectrum_1180_transfer.png", st.files)
     st.summary = {
         "bearing_static_load_N": [math.hypot(*v) for v in info["bearing_loads"]],
         "bearing_min_load_N": [float(v) for v in hold.min_load],
