@@ -62,6 +62,7 @@ from .files import (
     sha256,
     unseal,
 )
+from .parquet import parquet_bytes, read_parquet
 
 __all__ = ["META_COLUMNS", "RUN_COLUMNS", "ResultStore", "StoreDamaged", "StoreLocked",
            "StoreMismatch", "versions"]
@@ -107,12 +108,6 @@ def _order_columns(df: pd.DataFrame) -> pd.DataFrame:
     middle = [c for c in cols if c not in head and c not in tail]
     order = head + middle + tail
     return df if order == cols else df[order]
-
-
-def _parquet_bytes(df: pd.DataFrame) -> bytes:
-    buf = io.BytesIO()
-    df.to_parquet(buf, engine="pyarrow", index=False)
-    return buf.getvalue()
 
 
 class ResultStore:
@@ -294,7 +289,7 @@ class ResultStore:
         if not rows:
             return
         self._ensure()
-        data = _parquet_bytes(pd.DataFrame(list(rows)))
+        data = parquet_bytes(pd.DataFrame(list(rows)))
         with deferred_interrupt():  # not flushed to disk: a part lost to a power cut is rebuilt
             target = self._next_part()
             atomic_write(target, data)
@@ -319,7 +314,7 @@ class ResultStore:
         until the new ``cases.parquet`` is in place (their rows are in it: reading both gives the
         same table); otherwise (a repair) they are unlisted first."""
         self._ensure()
-        data = _parquet_bytes(_order_columns(df.reset_index(drop=True)))
+        data = parquet_bytes(_order_columns(df.reset_index(drop=True)))
         entry = {"sha256": sha256(data), "bytes": len(data), "rows": len(df)}
         with deferred_interrupt():
             files = self._manifest_or_empty()
@@ -389,7 +384,7 @@ class ResultStore:
         """The table files as they are, without checks (to adopt a store written by rotorkit
         before checksums)."""
         files = [self.path / TABLE] if (self.path / TABLE).exists() else []
-        return [pd.read_parquet(f, engine="pyarrow") for f in files + self._parts()]
+        return [read_parquet(f) for f in files + self._parts()]
 
     def _read_listed(self, files: Mapping[str, list]) -> tuple[list[pd.DataFrame], str]:
         frames = []
@@ -406,7 +401,7 @@ class ResultStore:
                 expected = " or ".join(str(s) for s in sizes)
                 return [], f"{name} is damaged ({kind}: {len(data)} bytes, written {expected})"
             try:
-                frames.append(pd.read_parquet(io.BytesIO(data), engine="pyarrow"))
+                frames.append(read_parquet(data))
             except Exception as exc:  # pragma: no cover - a file that matches its checksum
                 return [], f"{name} cannot be read ({type(exc).__name__}: {exc})"
         return frames, ""
