@@ -182,13 +182,13 @@ def test_plot_frf_lays_a_model_over_a_test():
 
     f = np.linspace(1.0, 300.0, 300)
     model = frequency_response(overhung_rotor(), f, "n16.ux", "n16.ux", modal_damping=0.02)
-    fig, ax = plt.subplots()
+    fig, (ax, ax_phase) = plt.subplots(2, 1)
     plot_frf(model, ax)
     line = ax.get_lines()[0]
     assert line.get_label() == "model"
     np.testing.assert_allclose(line.get_ydata(), model["magnitude"])
-    plot_frf(model, ax, quantity="phase", label="model, phase")
-    np.testing.assert_allclose(ax.get_lines()[1].get_ydata(), model["phase_deg"])
+    plot_frf(model, ax_phase, quantity="phase", label="model, phase")
+    np.testing.assert_allclose(ax_phase.get_lines()[0].get_ydata(), model["phase_deg"])
     with pytest.raises(ValueError, match="a model's frequency response has none"):
         plot_frf(model, ax, quantity="coherence")
     with pytest.raises(ValueError, match=r"result has no column\(s\) \['imag', 'real'\]"):
