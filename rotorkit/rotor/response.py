@@ -230,13 +230,18 @@ def frequency_response(rotor, frequencies_hz, excitation, response: str, *,
     power = FRF_QUANTITIES[quantity][0]
     mats = rotor.matrices()
     load = _unit_load(rotor, excitation)
+    out = labels.index(response)
     touched = load != 0
-    touched[labels.index(response)] = True
+    touched[out] = True
     sel = _freedoms(rotor, mats, touched)
     m, c, g, k, kw = (a[np.ix_(sel, sel)] for a in (mats.M, mats.C, mats.G, mats.K, mats.K_omega))
     f_gen = (mats.T.T @ load)[sel]
-    row = mats.T[labels.index(response), sel]
+    row = mats.T[out, sel]
     stiff = k + spin * kw
+    if (freqs == 0.0).any() and np.linalg.cond(stiff) > _SINGULAR_COND:
+        raise ValueError(
+            "the rotor's static stiffness is singular for this excitation: a free rigid-body "
+            "motion at 0 Hz (e.g. torsion with no drive); give frequencies_hz > 0 or a support")
     if zeta > 0.0:
         c = c + modal_damping_matrix(m, k, zeta)
     damp = c + spin * g
@@ -244,10 +249,6 @@ def frequency_response(rotor, frequencies_hz, excitation, response: str, *,
     for i, fr in enumerate(freqs):
         w = 2.0 * np.pi * fr
         dyn = stiff - w**2 * m + 1j * w * damp
-        if (w == 0.0 and np.linalg.cond(dyn) > _SINGULAR_COND) or not np.isfinite(dyn).all():
-            raise ValueError(
-                "the rotor's static stiffness is singular for this excitation: a free rigid-body "
-                "motion at 0 Hz (e.g. torsion with no drive); give frequencies_hz > 0 or a support")
         try:
             q = np.linalg.solve(dyn, f_gen)
         except np.linalg.LinAlgError:

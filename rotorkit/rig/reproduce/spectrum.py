@@ -87,8 +87,9 @@ def bpfo_transfer_path(rotor, bearing: int, output: str, speed_rpm: float, bpfo_
         ``gain_relative`` (to the fundamental's), ``excitation_N``, ``excitation_relative`` and
         ``pulse_relative`` (the short-pulse expectation for ``excitation_relative``).
     """
-    shaft = rotor.dof_labels()[rotor.dof_index(rotor.node_at(rotor.bearings[bearing].position), "uy")]
-    ring = rotor.dof_labels()[rotor.housing_dof_index(bearing, "y")]
+    labels = rotor.dof_labels()
+    shaft = labels[rotor.dof_index(rotor.node_at(rotor.bearings[bearing].position), "uy")]
+    ring = labels[rotor.housing_dof_index(bearing, "y")]
     k = np.arange(1, n_harmonics + 1)
     f = k * bpfo_hz
     gain = rotor.frequency_response(f, {ring: 1.0, shaft: -1.0}, output,
@@ -101,17 +102,18 @@ def bpfo_transfer_path(rotor, bearing: int, output: str, speed_rpm: float, bpfo_
                          "pulse_relative": np.sinc(f * pulse_s) / np.sinc(bpfo_hz * pulse_s)})
 
 
-def _scan(ctx: Context, f1: float, orders: dict, main_row: dict, key: str, cases: dict) -> pd.DataFrame:
+def _scan(ctx: Context, f1: float, orders: dict, lines: dict, main_row: dict, key: str,
+          cases: dict) -> pd.DataFrame:
     """The 1180 rpm hold with the outer-race dent for each of ``cases`` (value of column ``key``
-    -> (keywords of :meth:`Context.system`, label)), plus the main hold's row ``main_row``."""
+    -> (keywords of :meth:`Context.system`, label)), plus the main hold's row ``main_row``;
+    ``lines`` as :func:`.analysis.family_lines` gives them for the floor."""
     rows = [main_row]
     for value, (kw, label) in cases.items():
         system, _ = ctx.system(rigid=False, defect="outer", **kw)
         hold = ctx.hold(system, SEED_SPECTRUM_RPM, f"1180 rpm hold, outer-race dent, {label}")
         sp = amplitude_spectrum(hold.signal, hold.result.fs)
         pk = peaks(sp, f1, orders, BAND_HZ, n=N_PEAKS)
-        rows.append({key: value} | _ranking(pk, sp, orders["BPFO"] * f1, hold,
-                                            family_lines(f1, orders, BAND_HZ)))
+        rows.append({key: value} | _ranking(pk, sp, orders["BPFO"] * f1, hold, lines))
     return pd.DataFrame(rows).sort_values(key, ignore_index=True)
 
 
@@ -139,12 +141,12 @@ def step_spectrum(ctx: Context) -> StepResult:
     lines = family_lines(f1, orders, BAND_HZ)
     main = _ranking(pk, sp, float(f.bpfo), hold, lines)
     masses = {1e3 * m: ({"unbalance_mass": m}, f"{1e3 * m:g} g") for m in ctx.s.spectrum_unbalance_masses}
-    ctx.csv(_scan(ctx, f1, orders, {"unbalance_g": 1e3 * ctx.unbalance_mass} | main, "unbalance_g", masses),
-            "spectrum_1180_unbalance.csv", st.files)
+    ctx.csv(_scan(ctx, f1, orders, lines, {"unbalance_g": 1e3 * ctx.unbalance_mass} | main,
+                  "unbalance_g", masses), "spectrum_1180_unbalance.csv", st.files)
     lengths = {1e3 * L: ({"defect_length": L}, f"{1e3 * L:g} mm long, 66 g")
                for L in ctx.s.spectrum_defect_lengths}
-    ctx.csv(_scan(ctx, f1, orders, {"defect_length_mm": 1e3 * dent[0]} | main, "defect_length_mm", lengths),
-            "spectrum_1180_defect_length.csv", st.files)
+    ctx.csv(_scan(ctx, f1, orders, lines, {"defect_length_mm": 1e3 * dent[0]} | main,
+                  "defect_length_mm", lengths), "spectrum_1180_defect_length.csv", st.files)
     pulse_s = info["defect_width"] / (2 * math.pi * float(f.ftf))
     path = bpfo_transfer_path(ctx.linear_rotor(), 1, ctx.s.output, SEED_SPECTRUM_RPM, float(f.bpfo),
                               pulse_s, sp)
