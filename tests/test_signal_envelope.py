@@ -116,3 +116,15 @@ def test_envelope_spectrum_with_automatic_band():
 def test_bad_input_names_parameter(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_kurtosis_of_known_records():
+    """Pearson's kurtosis: a sinusoid over whole periods 1.5 exactly, Gaussian noise 3, a constant
+    record undefined."""
+    from rotorkit.signals import kurtosis
+
+    t = np.arange(4000) / 4000.0
+    assert kurtosis(np.sin(2 * np.pi * 5 * t)) == pytest.approx(1.5, rel=1e-12)
+    noise = np.random.default_rng(3).standard_normal(400_000)
+    assert kurtosis(noise) == pytest.approx(3.0, abs=0.03)
+    assert np.isnan(kurtosis(np.full(100, 2.0)))

@@ -19,7 +19,7 @@ from .._validation import (
     check_positive,
     check_positive_int,
 )
-from .geometry import BallBearing
+from .geometry import check_bearing
 
 __all__ = [
     "ball_centrifugal_force",
@@ -154,8 +154,7 @@ def ball_centrifugal_force(bearing, speed_rpm: float, slip: float = 0.0) -> floa
     6.99
     """
 
-    if not isinstance(bearing, BallBearing):
-        raise ValueError(f"bearing must be a rotorkit.BallBearing; got {bearing!r}")
+    check_bearing(bearing)
     n = check_finite("speed_rpm", speed_rpm, "rpm")
     slip = check_in_range("slip", slip, "", 0.0, 1.0, high_inclusive=False)
     w_cage = 0.5 * (1.0 - bearing.gamma) * (1.0 - slip) * n * math.pi / 30.0

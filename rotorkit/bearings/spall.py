@@ -27,7 +27,7 @@ import numpy as np
 from .._kernels.layout import RACE_INNER, RACE_OUTER, SHAPE_SPALL, defect_row
 from .._kernels.spall import edge_drop_jit, spall_drop_jit
 from .._validation import check_finite, check_finite_array, check_nonnegative, check_positive
-from .geometry import BallBearing
+from .geometry import BallBearing, check_bearing
 
 __all__ = ["Spall", "ball_path_drop", "contact_loss_angle", "spall_length_from_separation"]
 
@@ -127,8 +127,7 @@ def ball_path_drop(defect: Spall, bearing: BallBearing, angles) -> np.ndarray:
     """
     if not isinstance(defect, Spall):
         raise ValueError(f"defect must be a rotorkit Spall; got {type(defect).__name__}")
-    if not isinstance(bearing, BallBearing):
-        raise ValueError(f"bearing must be a rotorkit.BallBearing; got {type(bearing).__name__}")
+    check_bearing(bearing)
     phi = check_finite_array("angles", angles, "rad")
     half = defect.half_angle(bearing)
     radius = defect.race_radius(bearing)
@@ -146,8 +145,7 @@ def _race_geometry(race: str, bearing: BallBearing) -> tuple[float, float, bool]
     """(raceway radius R, ball radius r, convex) of ``race`` on ``bearing``, m."""
     if race not in _RACES:
         raise ValueError(f"race = {race!r} is not one of {_RACES} (a spall sits on a race)")
-    if not isinstance(bearing, BallBearing):
-        raise ValueError(f"bearing must be a rotorkit.BallBearing; got {type(bearing).__name__}")
+    check_bearing(bearing)
     d = bearing.outer_raceway_diameter if race == "outer" else bearing.inner_raceway_diameter
     return 0.5 * d, 0.5 * bearing.ball_diameter, race == "inner"
 

@@ -294,8 +294,8 @@ def diagnose(
     z_crit = float(np.quantile(zmax, 1.0 - alpha))
     for fam in fits.values():
         fam.p_value = float((1 + np.sum(zmax >= fam.z)) / (zmax.size + 1))
-    verdict, note = _decide(fits, views, patterns, slip, zmax, alpha, shaft)
-    lines = line_table(fits, views, freqs, n_harm, line_thr)
+    verdict, note = _decide(fits, views, patterns, slip, z_crit, alpha, shaft)
+    lines = line_table(fits, views, freqs, line_thr)
     table = _result_table(fits, lines, freqs, verdict, note, z_crit, alpha)
     table.attrs["lines"] = DiagnosisLines(views, lines, shaft, z_crit, alpha, line_thr, 100.0 * slip)
     table.attrs["kurtogram"] = kg
@@ -311,14 +311,14 @@ def _without(result: FamilyResult, other: FamilyResult, views: list[LineView], p
 
 
 def _decide(fits: dict[str, FamilyResult], views: list[LineView], patterns: Any, slip: float,
-            zmax: np.ndarray, alpha: float, shaft: float) -> tuple[str, str]:
-    """Verdict and a sentence on how it was reached."""
+            z_crit: float, alpha: float, shaft: float) -> tuple[str, str]:
+    """Verdict and a sentence on how it was reached (``z_crit``: the family-wise null's
+    1 - ``alpha`` quantile)."""
     order = sorted(fits.values(), key=lambda r: r.z, reverse=True)
     top, second = order[0], order[1]
     if top.p_value > alpha:
         return "none", (f"no family stands above the null at the false-alarm rate {alpha:g} "
                         f"(best: {top.name}, p = {top.p_value:.3g})")
-    z_crit = float(np.quantile(zmax, 1.0 - alpha))
     z_top = _without(top, second, views, patterns, slip, shaft).z
     z_second = _without(second, top, views, patterns, slip, shaft).z
     if z_top < z_crit:

@@ -105,7 +105,7 @@ class FamilyResult:
         """This family's row of the result table."""
         pat, fit = self.best_pattern, self.best_fit
         mine = lines[(lines.fault == self.name) & (lines.view == self.best[0])]
-        own = mine[mine.pattern == ("harmonic" if pat.name == "harmonic" else "cage modulation")]
+        own = mine[mine.pattern == pat.name]
         harm = own[own.kind == "harmonic"]
         side = mine[mine.kind == "sideband"]
         fund = harm[harm.k == 1]
@@ -169,7 +169,7 @@ def explained_lines(result: FamilyResult, views: list[LineView], shaft_hz: float
     return out
 
 
-def line_table(fits: dict[str, FamilyResult], views: list[LineView], freqs: Any, n_harm: int,
+def line_table(fits: dict[str, FamilyResult], views: list[LineView], freqs: Any,
                line_db: float) -> pd.DataFrame:
     """Every line read for each family in its best view (see :class:`DiagnosisLines`)."""
     rows = []
@@ -180,15 +180,14 @@ def line_table(fits: dict[str, FamilyResult], views: list[LineView], freqs: Any,
                 continue
             pat = fam.patterns[pname]
             c = fit.fundamental_hz
-            pattern = "harmonic" if pat.name == "harmonic" else "cage modulation"
-            for k in range(1, n_harm + 1):
-                rows.append(_line(view, fam.name, pattern, "harmonic", k, f"{k}x{pat.label}", k * c,
+            for k in range(1, pat.n_harmonics + 1):
+                rows.append(_line(view, fam.name, pat.name, "harmonic", k, f"{k}x{pat.label}", k * c,
                                   line_db))
                 spacing = pat.sideband_spacing(c)
                 if spacing is not None:
                     for sign in (-1, 1):
                         label = f"{k}x{pat.label}{'+' if sign > 0 else '-'}{pat.sideband_label}"
-                        rows.append(_line(view, fam.name, pattern, "sideband", k, label,
+                        rows.append(_line(view, fam.name, pat.name, "sideband", k, label,
                                           k * c + sign * spacing, line_db))
     return pd.DataFrame(rows)
 

@@ -40,10 +40,11 @@ def signal_problem(x: np.ndarray) -> str | None:
     if bad.any():
         return (f"{int(bad.sum())} of {x.size} samples are not finite (NaN or infinite): the record "
                 "is corrupt")
-    if np.unique(x[: min(x.size, 200_000)]).size < 3 or float(np.std(x)) == 0.0:
+    if np.unique(x[: min(x.size, 200_000)]).size < 3:
         return "the record is flat (fewer than 3 distinct values): a dead or disconnected sensor"
-    peak = float(np.max(np.abs(x)))
-    at_rail = int(np.sum(np.abs(x) >= peak * (1.0 - 1e-9)))
+    ax = np.abs(x)
+    peak = float(np.max(ax))
+    at_rail = int(np.sum(ax >= peak * (1.0 - 1e-9)))
     if at_rail >= max(5, CLIP_FRACTION * x.size):
         return (f"{at_rail} samples ({100.0 * at_rail / x.size:.2g} %) sit at the extreme value "
                 f"{peak:g}: the record is clipped (saturated sensor or acquisition)")

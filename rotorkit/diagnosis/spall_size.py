@@ -50,7 +50,7 @@ import numpy as np
 from scipy.signal import find_peaks, hilbert
 
 from .._validation import check_in_range, check_positive, check_positive_int
-from ..bearings.geometry import BallBearing
+from ..bearings.geometry import BallBearing, check_bearing
 from ..bearings.hertz import contact_stiffness
 from ..bearings.kinematics import defect_frequencies
 from ..bearings.load_distribution import static_load_distribution
@@ -203,8 +203,7 @@ def estimate_spall_length(signal: Any, fs: float, bearing: BallBearing, speed_rp
     -------
     SpallSizeEstimate
     """
-    if not isinstance(bearing, BallBearing):
-        raise ValueError(f"bearing must be a rotorkit.BallBearing; got {type(bearing).__name__}")
+    check_bearing(bearing)
     if race not in _RACES:
         raise ValueError(f"race = {race!r} is not one of {_RACES}")
     fs = check_fs(fs)

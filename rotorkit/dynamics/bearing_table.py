@@ -26,12 +26,12 @@ from .._kernels.layout import (
     bearing_row,
     pack_bearing_tables,
 )
-from .._validation import check_finite, check_in_range, check_nonnegative
+from .._validation import check_bool, check_finite, check_in_range, check_nonnegative
 from ..bearings.defects import defect_table
 from ..bearings.hertz import contact_stiffness
 from ..rotor.assembly import Rotor
 from ..rotor.elements import BallBearingSupport
-from .checks import check_flag, check_index
+from .checks import check_index
 from .slip import CageSlip
 
 __all__ = [
@@ -219,7 +219,7 @@ def resolve_bearings(rotor, defects=None, *, contact_damping=None, slip: float =
                                             high_inclusive=False))
     cage_slip, slip = slip, slip.mean
     cage = check_finite("cage_angle", cage_angle, "rad")
-    centrifugal = check_flag("centrifugal", centrifugal)
+    centrifugal = check_bool("centrifugal", centrifugal)
     cd = _per_bearing("contact_damping", contact_damping, rotor)
     fid = _per_bearing("fidelity", fidelity, rotor)
     check_nonnegative("cage_mass", cage_mass, "kg")

@@ -15,19 +15,12 @@ import numpy as np
 
 from .._validation import check_finite_array
 
-__all__ = ["MEMORY_FRACTION", "available_memory", "check_flag", "check_index", "check_memory",
+__all__ = ["MEMORY_FRACTION", "available_memory", "check_index", "check_memory",
            "check_real_array", "check_state_vector", "format_bytes"]
 
 #: Share of the available memory one request may take: the rest is left to the interpreter,
 #: the result's own arrays and whatever else runs.
 MEMORY_FRACTION = 0.8
-
-
-def check_flag(name: str, value: Any) -> bool:
-    """``value`` if it is a bool (Python or NumPy), else a ValueError: ``"no"`` is not False."""
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    raise ValueError(f"{name} must be True or False; got {value!r} of type {type(value).__name__}")
 
 
 def check_index(name: str, value: Any, valid) -> int:

@@ -5,8 +5,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .._validation import check_in_range, check_nonnegative, check_positive, check_positive_int
-from .checks import check_flag
+from .._validation import (
+    check_bool,
+    check_in_range,
+    check_nonnegative,
+    check_positive,
+    check_positive_int,
+)
 from .speed import SpeedProfile
 from .time_step import StepPlan
 
@@ -49,9 +54,9 @@ class RunOptions:
             tol=check_in_range("tol", tol, "(relative)", MIN_TOL, MAX_TOL),
             max_iter=check_positive_int("max_iter", max_iter, minimum=1),
             speed_tolerance=check_nonnegative("speed_tolerance", speed_tolerance, "rad/s"),
-            ball_loads=check_flag("ball_loads", ball_loads),
-            progress=check_flag("progress", progress),
-            check_step=check_flag("check_step", check_step))
+            ball_loads=check_bool("ball_loads", ball_loads),
+            progress=check_bool("progress", progress),
+            check_step=check_bool("check_step", check_step))
 
     def settings(self, profile: SpeedProfile, plan: StepPlan, labels) -> dict:
         """The ``settings`` recorded with the result."""

@@ -36,7 +36,13 @@ import numpy as np
 from .._kernels.contact import contact_energy_jit
 from .._kernels.layout import unpack_bearing_tables, unpack_unbalances
 from .._kernels.newmark import contact_all_centrifugal_jit, geometry_all_jit
-from .._validation import check_finite, check_finite_array, check_positive, check_positive_int
+from .._validation import (
+    check_bool,
+    check_finite,
+    check_finite_array,
+    check_positive,
+    check_positive_int,
+)
 from .bearing_table import (
     NonlinearBearing,
     max_balls,
@@ -44,7 +50,7 @@ from .bearing_table import (
     resolve_bearings,
     with_defect_tables,
 )
-from .checks import check_flag, check_state_vector
+from .checks import check_state_vector
 from .craig_bampton import craig_bampton_basis
 from .equilibrium import static_equilibrium
 from .matrices import SystemMatrices, assemble_matrices
@@ -165,7 +171,7 @@ class RotorBearingSystem:
             rotor, defects, contact_damping=contact_damping, slip=slip, cage_angle=cage_angle,
             linear=linear, fidelity=fidelity, cage_mass=cage_mass, centrifugal=centrifugal)
         matrices, labels, unbalance = assemble_matrices(rotor, bearings, float(cage_mass),
-                                                        check_flag("torsion", torsion))
+                                                        check_bool("torsion", torsion))
         object.__setattr__(self, "_parts", SystemParts(rotor, bearings, matrices, labels,
                                                        unbalance))
 
@@ -401,7 +407,7 @@ class RotorBearingSystem:
         fmax = check_positive("max_frequency", max_frequency, "Hz")
         if n_modes is not None:
             n_modes = check_positive_int("n_modes", n_modes, minimum=0)
-        static_correction = check_flag("static_correction", static_correction)
+        static_correction = check_bool("static_correction", static_correction)
         basis, info = craig_bampton_basis(self.matrices, self.boundary_dofs(), fmax, n_modes,
                                           static_correction)
         return self._derived(matrices=self.matrices.projected(basis), reduction="craig-bampton",

@@ -30,6 +30,7 @@ from .envelope import (
     envelope,
     envelope_spectrum,
     kurtogram,
+    kurtosis,
     squared_envelope_spectrum,
 )
 from .frf import FRF, frf, identify_modes, pick_peaks
@@ -79,6 +80,7 @@ __all__ = [
     "frf",
     "identify_modes",
     "kurtogram",
+    "kurtosis",
     "order_cut",
     "order_spectrum",
     "order_track",

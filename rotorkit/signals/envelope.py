@@ -45,6 +45,7 @@ __all__ = [
     "envelope",
     "envelope_spectrum",
     "kurtogram",
+    "kurtosis",
     "squared_envelope_spectrum",
 ]
 
@@ -370,3 +371,11 @@ def kurtogram(x: np.ndarray, fs: float, *, max_level: int = 6) -> Kurtogram:
     band = (float(bands[best][i]), float(bands[best][i + 1]))
     return Kurtogram(np.asarray(levels), bands, kurts, band, float(levels[best]),
                      float(kurts[best][i]), fs)
+
+
+def kurtosis(x: np.ndarray) -> float:
+    """Kurtosis ``E[(x - mean)^4] / var^2`` of a record (Pearson's: 3 for Gaussian noise, 1.5 for
+    a sinusoid; impacts raise it), NaN for a constant record."""
+    d = np.asarray(x, dtype=float) - np.mean(x)
+    var = float(np.mean(d * d))
+    return float(np.mean(d**4) / var**2) if var > 0 else float("nan")

@@ -199,12 +199,6 @@ def campbell_case(case: Case) -> dict:
             "n_critical_1x": len(crit)}
 
 
-def _kurtosis(x: np.ndarray) -> float:
-    x = x - x.mean()
-    s2 = float(np.mean(x * x))
-    return float(np.mean(x**4) / s2**2) if s2 > 0 else float("nan")
-
-
 @case_function(DEFAULT_MODEL, start_rpm=float, end_rpm=float, speed_rpm=float, duration=float, fs=float,
                output=str, settle=float, noise_std=float)
 def runup_case(case: Case) -> dict:
@@ -221,7 +215,7 @@ def runup_case(case: Case) -> dict:
     from ..bearings.kinematics import defect_frequencies
     from ..dynamics.simulation import simulate
     from ..dynamics.speed import ConstantSpeed, RunUp
-    from ..signals import amplitude_spectrum
+    from ..signals import amplitude_spectrum, kurtosis
 
     p = case.params
     system, info = build_system(p)
@@ -255,7 +249,7 @@ def runup_case(case: Case) -> dict:
     out: dict[str, Any] = {
         "acc_rms": rms, "acc_peak": float(np.max(np.abs(seg - seg.mean()))),
         "crest_factor": float(np.max(np.abs(seg - seg.mean())) / rms) if rms > 0 else float("nan"),
-        "acc_kurtosis": _kurtosis(seg), "amp_1x": peak_near(end / 60.0), "amp_defect": peak_near(f_def),
+        "acc_kurtosis": kurtosis(seg), "amp_1x": peak_near(end / 60.0), "amp_defect": peak_near(f_def),
         "shaft_hz": end / 60.0, "bpfo_hz": float(df.bpfo), "bpfi_hz": float(df.bpfi),
         "bsf_hz": float(df.bsf), "ftf_hz": float(df.ftf),
         "max_bearing_displacement": float(res.diagnostics.get("max_bearing_displacement", np.nan)),

@@ -73,11 +73,18 @@ def diagnosis_explorer(folder: str | Path | None = None, record: str | int | Non
     names = [_CHANNEL_BEARING, *bearing_catalog()["designation"]]
     bearing = w.Dropdown(options=names, value=_CHANNEL_BEARING, description="bearing")
     out = w.Output()
+    loaded: dict = {}  # the record on show, read once: the band and bearing controls reuse it
+
+    def record_at(path):
+        if path not in loaded:
+            loaded.clear()
+            loaded[path] = read_cwru(path)
+        return loaded[path]
 
     def update(*_):
         low.disabled = high.disabled = bool(auto.value)
         try:
-            rec = read_cwru(pick.value)
+            rec = record_at(pick.value)
             low.max = high.max = 0.5 * rec.fs
             b = rec.bearing if bearing.value == _CHANNEL_BEARING else BallBearing.from_catalog(bearing.value)
             lo_hz = float(low.value)

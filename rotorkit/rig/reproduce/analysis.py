@@ -16,8 +16,12 @@ import scipy.signal as ss
 from ...bearings.kinematics import defect_frequencies
 from ...signals import order_spectrum, order_track, runup_waterfall
 
-__all__ = ["amp_at", "bpfo_order", "family_lines", "line_amplitude", "line_table", "local_floor",
-           "order_resonance", "order_spectrum_of", "peaks", "ridge", "waterfall", "waterfall_csv"]
+__all__ = ["ENVELOPE_BAND", "amp_at", "bpfo_order", "family_lines", "line_amplitude", "line_table",
+           "local_floor", "order_resonance", "order_spectrum_of", "peaks", "ridge", "waterfall",
+           "waterfall_csv"]
+
+#: Envelope (demodulation) band of the study's envelope spectra, Hz (inside the 5 kHz band).
+ENVELOPE_BAND = (1000.0, 4500.0)
 
 
 def bpfo_order(bearing) -> float:

@@ -12,6 +12,7 @@ import pandas as pd
 
 from ...rotor.modal import critical_speeds
 from ...signals import amplitude_spectrum, order_cut, order_track
+from ..model import default_rig
 from ..validation import rocking_frequency
 from .analysis import (
     bpfo_order,
@@ -76,7 +77,7 @@ def step_campbell_rigid(ctx: Context) -> StepResult:
     system, info = ctx.system(rigid=True)
     _, wf, bpfo, lines, ordsum = _runup_campbell(ctx, system, st, "rigid")
     rig_clear = float(system.bearings[1].bearing.diametral_clearance)
-    rocking = rocking_frequency(_rig(), ctx.params)
+    rocking = rocking_frequency(default_rig(), ctx.params)
     rows = []
     wfs = {}
     for c in s.clearances:
@@ -86,7 +87,7 @@ def step_campbell_rigid(ctx: Context) -> StepResult:
             sys_c, _ = ctx.system(rigid=True, clearance=c)
             w = waterfall(ctx.runup(sys_c, f"rigid-shaft run-up, clearance {c * 1e6:g} µm"), s.output,
                           s.nperseg)
-        f_model = rocking_frequency(_rig().with_clearance(c), ctx.params)
+        f_model = rocking_frequency(default_rig().with_clearance(c), ctx.params)
         wfs[c] = (w, f_model)
         rows.append({"diametral_clearance_um": 1e6 * c, "rocking_model_hz": f_model,
                      "rocking_ridge_hz": ridge(w, f_model, 0.5 * s.runup_rpm),
@@ -110,12 +111,6 @@ def step_campbell_rigid(ctx: Context) -> StepResult:
         "bearing_loads_N": np.hypot(*info["bearing_loads"].T).tolist(),
     }
     return st
-
-
-def _rig():
-    from ..model import default_rig
-
-    return default_rig()
 
 
 def _model_campbell(ctx: Context, st: StepResult) -> tuple[pd.DataFrame, pd.DataFrame, np.ndarray]:

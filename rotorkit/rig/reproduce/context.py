@@ -138,8 +138,6 @@ class Context:
         self.study_cache: dict = {}
         self.loads: list[dict] = []
         rig = default_rig()
-        self.bearing = rig.bearing
-        self.unbalance_radius = rig.unbalance_radius
         self.unbalance_mass = rig.unbalance_mass
         self.base_case = {"clearance": float(rig.bearing.diametral_clearance),
                           "unbalance_mass": rig.unbalance_mass, "defect": "none"}

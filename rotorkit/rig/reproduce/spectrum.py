@@ -18,7 +18,7 @@ import pandas as pd
 
 from ...bearings.kinematics import defect_frequencies
 from ...signals import amplitude_spectrum, envelope_spectrum
-from .analysis import family_lines, line_amplitude, local_floor, peaks
+from .analysis import ENVELOPE_BAND, family_lines, line_amplitude, local_floor, peaks
 from .context import Context
 from .figures import spectrum_figure, transfer_figure
 from .settings import SEED_SPECTRUM_RPM, StepResult
@@ -132,7 +132,7 @@ def step_spectrum(ctx: Context) -> StepResult:
     orders = {"BPFO": f.bpfo / f1}
     pk = peaks(sp, f1, orders, BAND_HZ, n=N_PEAKS)
     ctx.csv(pk[["frequency_hz", "amplitude", "label", "snr_db"]], "spectrum_1180_peaks.csv", st.files)
-    env = envelope_spectrum(hold.signal, fs, band_hz=(1000.0, 4500.0))
+    env = envelope_spectrum(hold.signal, fs, band_hz=ENVELOPE_BAND)
     env_keep = env.frequency_hz <= 400.0
     ctx.csv(pd.DataFrame({"frequency_hz": env.frequency_hz[env_keep], "amplitude": env.amplitude[env_keep]}),
             "spectrum_1180_envelope.csv", st.files)

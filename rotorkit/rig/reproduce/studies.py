@@ -24,17 +24,14 @@ import pandas as pd
 import scipy.signal as ss
 
 from ...bearings.kinematics import defect_frequencies
-from ...signals import amplitude_spectrum, envelope_spectrum
-from .analysis import line_amplitude
+from ...signals import amplitude_spectrum, envelope_spectrum, kurtosis
+from .analysis import ENVELOPE_BAND, line_amplitude
 from .campbell import one_x_track
 from .context import Context
 from .figures import study_figure
 from .settings import SEED_SPECTRUM_RPM, ReproduceSettings, StepResult
 
 __all__ = ["family_amplitude", "run_study", "study_case", "study_steps"]
-
-#: Envelope (demodulation) band of the studies' envelope spectra, Hz (inside the 5 kHz band).
-ENVELOPE_BAND = (1000.0, 4500.0)
 
 
 def family_amplitude(sp, f_line: float, f_shaft: float, sidebands: int = 2) -> float:
@@ -70,12 +67,6 @@ def run_study(ctx: Context, name: str, title: str, cases: list[tuple[str, dict]]
     ctx.png(study_figure(title, spectra, tracks, rows[0], s), f"{name}.png", st.files)
     st.summary = {"table": summary.to_dict(orient="list")}
     return st
-
-
-def _kurtosis(x: np.ndarray) -> float:
-    """Kurtosis E[(x - mean)^4] / var^2 (3 for a Gaussian record, 1.5 for a sinusoid)."""
-    d = x - x.mean()
-    return float(np.mean(d**4) / np.mean(d**2) ** 2)
 
 
 def _linear_peak(rotor, max_rpm: float) -> tuple[float, float]:
@@ -117,8 +108,8 @@ def study_case(ctx: Context, kw: dict, label: str) -> dict:
         "family_bpfi_1180": family_amplitude(sp, f.bpfi, f1),
         "envelope_bpfo": line_amplitude(env, f.bpfo), "envelope_bpfi": line_amplitude(env, f.bpfi),
         "envelope_bpfi_family": family_amplitude(env, f.bpfi, f1),
-        "rms_1180": rms, "kurtosis_1180": float(np.mean(dev**4) / rms**4),
-        "kurtosis_below_1khz_1180": _kurtosis(ss.filtfilt(*ss.butter(4, 1000.0, fs=fs), dev)),
+        "rms_1180": rms, "kurtosis_1180": kurtosis(hold.signal),
+        "kurtosis_below_1khz_1180": kurtosis(ss.filtfilt(*ss.butter(4, 1000.0, fs=fs), dev)),
         "shaft_hz": f1, "bpfo_hz": float(f.bpfo), "bpfi_hz": float(f.bpfi),
         "bearing_a_min_load_N": float(hold.min_load[0]), "bearing_b_min_load_N": float(hold.min_load[1]),
         "bearing_a_static_N": float(np.hypot(*info["bearing_loads"][0])),
