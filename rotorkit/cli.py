@@ -7,12 +7,14 @@ Commands
     frequencies of a catalogue bearing.
 ``catalog [--series S]``
     The designations in the bearing catalogue.
-``diagnose FILE [FILE ...] [--bearing D] [--rpm N] [--fs HZ] [--channel C] [--band LO HI] [--false-alarm P]
-    [--out CSV]``
+``diagnose FILE [FILE ...] [--bearing D] [--rpm N] [--fs HZ] [--channel C] [--unit U] [--band LO HI]
+    [--false-alarm P] [--out CSV]``
     Name the bearing fault a measured record shows (:func:`rotorkit.diagnose`), from a MATLAB
     file or NumPy archive (CWRU's or any other), a CSV/text table or a WAV file
-    (:func:`rotorkit.datasets.records.read_record`):
-    the verdict with its confidence, and one line per hypothesis with its evidence; for several
+    (:func:`rotorkit.datasets.records.read_record`): the record's overall levels (RMS, peak,
+    crest factor, kurtosis and, with its unit known, the RMS velocity in 10-1000 Hz:
+    :mod:`rotorkit.signals.levels`), the verdict with its confidence, and one line per
+    hypothesis with its evidence; for several
     files (or a folder) one line per record, a file that cannot be read reported on its line
     (exit 2 at the end) while the others go on.
 ``reproduce --out DIR [--quick] [--quiet]``
@@ -233,7 +235,8 @@ def _output_directory(out: str) -> Path:
 
 
 #: The library's parameter names and the ``diagnose`` options that set them.
-_DIAGNOSE_OPTIONS = {"fs": "--fs", "speed_rpm": "--rpm", "bearing": "--bearing", "channel": "--channel"}
+_DIAGNOSE_OPTIONS = {"fs": "--fs", "speed_rpm": "--rpm", "bearing": "--bearing", "channel": "--channel",
+                     "unit": "--unit"}
 
 
 def _record_files(names: Sequence[str]) -> list[Path]:
@@ -261,7 +264,7 @@ def _read(path: Path, args: argparse.Namespace):
     from .datasets.records import read_record
 
     try:
-        return read_record(path, fs=args.fs, speed_rpm=args.rpm, channel=args.channel,
+        return read_record(path, fs=args.fs, speed_rpm=args.rpm, channel=args.channel, unit=args.unit,
                            bearing=None if args.bearing is None else " ".join(args.bearing))
     except ValueError as exc:  # say the options' names, not the library's parameters
         text = str(exc)
@@ -272,12 +275,51 @@ def _read(path: Path, args: argparse.Namespace):
         raise ValueError(text) from None
 
 
-def _csv_rows(table: pd.DataFrame, path: Path) -> pd.DataFrame:
-    """The diagnosis table as CSV rows: the file first, the band as two numbers."""
+def _levels(rec):
+    """(:class:`~rotorkit.signals.levels.OverallLevels` or None, the unit of its acceleration
+    levels, why there are none): the levels in SI where the record's unit is known, else in the
+    record's own unit (and its velocity, in that unit times s, is not shown)."""
+    from .signals.levels import ACCELERATION_UNITS, acceleration_in_si, overall_levels
+
+    known = rec.unit in ACCELERATION_UNITS
+    try:
+        x = acceleration_in_si(rec.signal, rec.unit) if known else rec.signal
+        return overall_levels(x, rec.fs), "m/s^2" if known else rec.unit, None
+    except ValueError as exc:
+        return None, None, str(exc)
+
+
+def _levels_text(rec) -> str:
+    """The record's overall levels in one line (or why there are none)."""
+    lv, unit, why = _levels(rec)
+    if lv is None:
+        return f"levels: not computed ({why})"
+    si = unit == "m/s^2"
+    text = (f"levels{'' if si else ' ' + unit}: {lv.acceleration_rms:.3g}{' m/s^2' if si else ''} RMS, "
+            f"{lv.acceleration_peak:.3g}{' m/s^2' if si else ''} peak, crest factor {lv.crest_factor:.2f}, "
+            f"kurtosis {lv.kurtosis:.2f}; ")
+    lo, hi = lv.velocity_band_hz
+    if si:
+        return text + f"velocity {1e3 * lv.velocity_rms:.3g} mm/s RMS ({lo:g}-{hi:g} Hz, ISO 2954)"
+    return text + "velocity: give --unit (g, m/s^2 or mm/s^2) to have it in mm/s"
+
+
+def _csv_rows(table: pd.DataFrame, path: Path, rec) -> pd.DataFrame:
+    """The diagnosis table as CSV rows: the file first, the band as two numbers, the record's
+    overall levels on each of its rows (``level_unit`` says theirs; velocity only in SI)."""
     bands = table["band_hz"]
     rows = table.drop(columns=["band_hz"]).assign(
         band_low_hz=[b[0] if b else float("nan") for b in bands],
         band_high_hz=[b[1] if b else float("nan") for b in bands])
+    lv, unit, _ = _levels(rec)
+    nan = float("nan")
+    rows = rows.assign(
+        level_unit=unit or "",
+        acceleration_rms=lv.acceleration_rms if lv else nan,
+        acceleration_peak=lv.acceleration_peak if lv else nan,
+        crest_factor=lv.crest_factor if lv else nan,
+        kurtosis=lv.kurtosis if lv else nan,
+        velocity_rms_mm_s=1e3 * lv.velocity_rms if lv and unit == "m/s^2" else nan)
     rows.insert(0, "file", str(path))
     return rows
 
@@ -310,7 +352,7 @@ def _diagnose_report(args: argparse.Namespace) -> str:
     rec = _read(files[0], args)
     table = _diagnose(rec, args, alpha, files[0].name)
     if args.out is not None:
-        _write_csv([_csv_rows(table, files[0])], args.out)
+        _write_csv([_csv_rows(table, files[0], rec)], args.out)
     return _single_report(rec, table, args, alpha)
 
 
@@ -325,6 +367,7 @@ def _single_report(rec, table: pd.DataFrame, args: argparse.Namespace, alpha: fl
     head = [
         f"Diagnosis of {Path(rec.path).name}",
         f"  {_describe_record(rec, args)}",
+        f"  {_levels_text(rec)}",
         "",
         f"verdict: {table.attrs['verdict']} (confidence {table.attrs['confidence']:.3f}; "
         f"false-alarm rate {alpha:g})",
@@ -355,8 +398,8 @@ def _diagnose_batch(files: list[Path], args: argparse.Namespace, alpha: float) -
     reported on its line and the rest go on; Ctrl-C keeps the finished rows in ``--out``."""
     width = max(len(f.name) for f in files)
     print(f"Diagnosis of {len(files)} records (false-alarm rate {alpha:g})", flush=True)
-    print(f"  {'file':<{width}}  {'verdict':<16}  {'confidence':>10}  {'fundamental found':>17}  record",
-          flush=True)
+    print(f"  {'file':<{width}}  {'verdict':<16}  {'confidence':>10}  {'fundamental found':>17}  "
+          f"{'kurtosis':>8}  {'v RMS mm/s':>10}  record", flush=True)
     rows: list[pd.DataFrame] = []
     verdicts: Counter[str] = Counter()
     failed: list[str] = []
@@ -368,15 +411,19 @@ def _diagnose_batch(files: list[Path], args: argparse.Namespace, alpha: float) -
             except ValueError as exc:
                 failed.append(str(exc) if str(exc).startswith(path.name) else f"{path.name}: {exc}")
                 verdicts["error"] += 1
-                print(f"  {path.name:<{width}}  {'error':<16}  {'-':>10}  {'-':>17}  {exc}", flush=True)
+                print(f"  {path.name:<{width}}  {'error':<16}  {'-':>10}  {'-':>17}  {'-':>8}  {'-':>10}  "
+                      f"{exc}", flush=True)
                 continue
             verdict = table.attrs["verdict"]
             verdicts[verdict] += 1
             found_hz = table.loc[table["fault"] == verdict, "frequency_found_hz"]
             found = f"{found_hz.iloc[0]:.2f} Hz" if len(found_hz) and pd.notna(found_hz.iloc[0]) else "-"
+            row = _csv_rows(table, path, rec)
+            kurt, vel = row["kurtosis"].iloc[0], row["velocity_rms_mm_s"].iloc[0]
             print(f"  {path.name:<{width}}  {verdict:<16}  {table.attrs['confidence']:>10.3f}  "
-                  f"{found:>17}  {_describe_record(rec, args)}", flush=True)
-            rows.append(_csv_rows(table, path))
+                  f"{found:>17}  {'-' if kurt != kurt else f'{kurt:.2f}':>8}  "
+                  f"{'-' if vel != vel else f'{vel:.3g}':>10}  {_describe_record(rec, args)}", flush=True)
+            rows.append(row)
     finally:  # also on Ctrl-C: what was diagnosed is kept
         if args.out is not None and rows:
             _write_csv(rows, args.out)
@@ -452,6 +499,9 @@ def build_parser() -> argparse.ArgumentParser:
     pd_.add_argument("--channel", default=None,
                      help="CWRU: DE, FE or BA; other MATLAB/NumPy files: a variable's name; table: "
                      "a column name or 0-based index; WAV: a 0-based channel (default: the only one)")
+    pd_.add_argument("--unit", choices=("g", "m/s^2", "mm/s^2"), default=None,
+                     help="acceleration unit of the samples, for the levels in SI and the velocity "
+                     "in mm/s (CWRU files: g; other files hold none)")
     pd_.add_argument("--false-alarm", type=float, default=0.01,
                      help="probability that a healthy record gets a fault verdict (default 0.01)")
     pd_.add_argument("--band", nargs=2, type=float, default=None, metavar=("LO", "HI"),

@@ -633,6 +633,16 @@ SIGNAL_CASES = [
          X, FS, 1.0, speed_rpm=np.zeros_like(X)),
     case(sig.vold_kalman_order, "x", ValueError, r"has 4 samples; valid range: at least 8 samples",
          X[:4], FS, 1.0, speed_rpm=SPEED[:4]),
+    case(sig.overall_levels, "velocity_band_hz[1]", ValueError, r"= 5000 Hz is out of range; valid "
+         r"range: \(0, 1000\) Hz", X, FS, velocity_band_hz=(10.0, 5000.0)),
+    case(sig.overall_levels, "resolution_hz", ValueError, r"the record is 2.05 s long, shorter than "
+         r"the 10 s a frequency resolution of 0.1 Hz needs .*at least 0.488 Hz", X, FS,
+         velocity_band_hz=(10.0, 500.0), resolution_hz=0.1),
+    case(sig.overall_levels, "acceleration", ValueError, r"is flat \(zero variance", FLAT, FS),
+    case(sig.overall_levels, "acceleration", ValueError, r"contains nan m/s\^2", np.r_[X[:-1], NAN], FS),
+    case(sig.band_velocity_rms, "band_hz", ValueError, r"f_low < f_high", X, FS, (300.0, 100.0)),
+    case(sig.acceleration_in_si, "unit", ValueError, r"= 'G' is not an acceleration unit rotorkit "
+         r"knows; valid: 'm/s\^2', 'mm/s\^2', 'g'", X, "G"),
 ]
 
 
@@ -770,6 +780,10 @@ DIAGNOSIS_CASES = [
     case(rk.read_record, "channel", ValueError, r"= 'z' is not a column of two.csv; valid: "
          r"\['a', 'b'\]", TmpFile("two.csv", _write_text("a,b\n1,2\n")), fs=100.0,
          speed_rpm=1797.0, bearing="6205", channel="z"),
+    case(rk.read_record, "unit", ValueError, r"= 'V' is not an acceleration unit rotorkit knows",
+         TmpFile("plain.csv", _write_text("x\n1\n2\n")), fs=100.0, unit="V"),
+    case(rk.read_record, "unit", ValueError, r"= 'm/s\^2' contradicts 130_DE_12k_10s.npz: CWRU "
+         r"records are in g", str(data_dir() / "cwru" / "130_DE_12k_10s.npz"), unit="m/s^2"),
     case(rk.read_record, "channel", ValueError, r"= 5 is out of range for two.csv; valid: 0 \.\. 1",
          TmpFile("two.csv", _write_text("a,b\n1,2\n")), fs=100.0, speed_rpm=1797.0,
          bearing="6205", channel=5),
@@ -1024,6 +1038,8 @@ CLI_CASES = [
     cli("--band", 2, r"--band = \(2000, 2100\) Hz is out of range; valid range: 0 <= f_low < f_high "
         r"<= fs/2 = 6000 Hz, at least .* Hz wide", "diagnose", "{tmp}/long_table.csv", "--fs", "12000",
         "--rpm", "1797", "--bearing", "6205", "--band", "2000", "2100"),
+    cli("--unit", 2, r"argument --unit: invalid choice: 'G'", "diagnose", "{tmp}/a_table.csv",
+        "--unit", "G"),
     cli("--band", 2, r"argument --band: expected 2 arguments", "diagnose", "{tmp}/a_table.csv",
         "--band", "2000"),
     cli("shaft_rpm", 2, r"signal is .* s long, .* shaft revolutions at shaft_rpm = 1797 rpm; valid "

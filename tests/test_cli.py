@@ -313,3 +313,46 @@ def test_diagnose_takes_a_demodulation_band(capsys, tmp_path):
     np.testing.assert_allclose(table["score"], direct["score"], rtol=1e-5)
     band_rows = table[table["view"] == "band"]
     assert len(band_rows) and set(band_rows["band_low_hz"]) == {2000.0}
+
+
+def test_diagnose_reports_the_record_s_overall_levels(capsys, tmp_path):
+    """The levels line and the CSV columns are rotorkit.signals.levels' of the record in SI; a
+    table holds no unit, so its velocity waits for --unit, and a unit contradicting a CWRU file's
+    (g) is an error naming --unit."""
+    import numpy as np
+    import pandas as pd
+
+    import rotorkit as rk
+    from rotorkit.paths import data_dir
+
+    rec = rk.load_cwru(130)
+    lv = rec.overall_levels()
+    out_csv = tmp_path / "levels.csv"
+    code, out, err = run(capsys, "diagnose", str(data_dir() / "cwru" / "130_DE_12k_10s.npz"),
+                         "--out", str(out_csv))
+    assert code == 0, err
+    line = next(t for t in out.splitlines() if t.strip().startswith("levels:"))
+    assert value(line, "levels:") == pytest.approx(lv.acceleration_rms, rel=2e-3)
+    assert value(line, "kurtosis") == pytest.approx(lv.kurtosis, abs=0.006)
+    assert value(line, "velocity") == pytest.approx(1e3 * lv.velocity_rms, rel=2e-3)
+    assert "mm/s RMS (10-1000 Hz, ISO 2954)" in line
+    table = pd.read_csv(out_csv)
+    assert set(table["level_unit"]) == {"m/s^2"}
+    np.testing.assert_allclose(table["velocity_rms_mm_s"], 1e3 * lv.velocity_rms, rtol=1e-5)
+    np.testing.assert_allclose(table["kurtosis"], lv.kurtosis, rtol=1e-5)
+
+    path = tmp_path / "collector.csv"
+    x = rec.signal[:36000]
+    path.write_text("time,accel\n" + "\n".join(f"{i / rec.fs:.9f},{v:.9g}" for i, v in enumerate(x)))
+    given = ("--rpm", "1796", "--bearing", "6205")
+    code, out, err = run(capsys, "diagnose", str(path), *given)
+    assert code == 0 and "levels (as recorded):" in out and "velocity: give --unit" in out, err
+    code, out, err = run(capsys, "diagnose", str(path), *given, "--unit", "g")
+    assert code == 0, err
+    line = next(t for t in out.splitlines() if t.strip().startswith("levels:"))
+    short = rk.signals.overall_levels(rk.signals.acceleration_in_si(x, "g"), rec.fs)
+    assert value(line, "velocity") == pytest.approx(1e3 * short.velocity_rms, rel=2e-3)
+    code, _, err = run(capsys, "diagnose", str(data_dir() / "cwru" / "130_DE_12k_10s.npz"),
+                       "--unit", "m/s^2")
+    assert code == 2 and "--unit = 'm/s^2' contradicts 130_DE_12k_10s.npz" in err
+    assert "leave --unit out" in err

@@ -13,6 +13,13 @@ import numpy as np
 
 from .._validation import check_positive, describe
 from ..paths import data_dir
+from ..signals.levels import (
+    ACCELERATION_UNITS,
+    ISO_2954_BAND_HZ,
+    OverallLevels,
+    acceleration_in_si,
+    overall_levels,
+)
 from .cwru_files import (
     CHANNEL_BEARINGS,
     CWRU_NOMINAL_RPM,
@@ -108,6 +115,29 @@ class MeasuredRecord:
     def name(self) -> str:
         """Short name: record, condition, channel."""
         return f"{self.record} {self.condition} {self.channel}"
+
+    def overall_levels(self, velocity_band_hz: tuple[float, float] = ISO_2954_BAND_HZ) -> OverallLevels:
+        """RMS, peak, crest factor, kurtosis and RMS velocity (default 10-1000 Hz, ISO 2954) of
+        the record, in SI units (:func:`rotorkit.signals.levels.overall_levels`).
+
+        Raises
+        ------
+        ValueError
+            When the record's unit is not an acceleration unit (a text or WAV file read without
+            ``unit``): its levels would have no unit.
+
+        Examples
+        --------
+        >>> lv = load_cwru("outer").overall_levels()
+        >>> round(lv.kurtosis, 1), round(lv.velocity_rms * 1e3, 2)   # -, mm/s
+        (7.7, 0.18)
+        """
+        if self.unit not in ACCELERATION_UNITS:
+            raise ValueError(
+                f"the record's unit is {self.unit!r}, not an acceleration unit; read it with unit = "
+                f"{' or '.join(repr(u) for u in ACCELERATION_UNITS)} to have its levels in SI units")
+        return overall_levels(acceleration_in_si(self.signal, self.unit), self.fs,
+                              velocity_band_hz=velocity_band_hz)
 
 
 def load_cwru(record: int | str) -> MeasuredRecord:

@@ -36,6 +36,7 @@ import numpy as np
 import pandas as pd
 
 from .._validation import check_positive, describe
+from ..signals.levels import check_acceleration_unit
 from .cwru import MeasuredRecord, read_cwru
 
 __all__ = ["RECORD_SUFFIXES", "TIME_COLUMNS", "read_record", "record_files"]
@@ -66,7 +67,8 @@ def record_files(folder: str | Path) -> list[Path]:
 
 
 def read_record(path: str | Path, *, fs: float | None = None, speed_rpm: float | None = None,
-                bearing: Any = None, channel: str | int | None = None) -> MeasuredRecord:
+                bearing: Any = None, channel: str | int | None = None,
+                unit: str | None = None) -> MeasuredRecord:
     """Read one vibration record (module docstring for the formats).
 
     Parameters
@@ -88,12 +90,18 @@ def read_record(path: str | Path, *, fs: float | None = None, speed_rpm: float |
         CWRU: ``"DE"``, ``"FE"`` or ``"BA"``. Other MATLAB / NumPy files: a variable's name.
         Text: a column's header name or its 0-based index. WAV: the 0-based channel. Default:
         the only signal there is.
+    unit : str, optional
+        The acceleration unit of the samples: ``"g"``, ``"m/s^2"`` or ``"mm/s^2"``
+        (:data:`rotorkit.signals.levels.ACCELERATION_UNITS`). CWRU records are in g, and another
+        value is an error; other files hold no unit, and without one their levels
+        (:meth:`MeasuredRecord.overall_levels`) have none either. The diagnosis needs no unit.
 
     Returns
     -------
     MeasuredRecord
-        ``condition`` ``"unknown"`` (CWRU: the seeded fault), ``unit`` the file's (``g`` for
-        CWRU, ``"(as recorded)"`` for text, ``"(full scale)"`` for WAV), ``speed_stored`` True
+        ``condition`` ``"unknown"`` (CWRU: the seeded fault), ``unit`` the given one, or the
+        file's (``g`` for CWRU, ``"(as recorded)"`` for text, MATLAB and NumPy files,
+        ``"(full scale)"`` for WAV), ``speed_stored`` True
         when the speed came from the file.
 
     Raises
@@ -115,25 +123,29 @@ def read_record(path: str | Path, *, fs: float | None = None, speed_rpm: float |
     fs = None if fs is None else check_positive("fs", fs, "Hz")
     speed_rpm = None if speed_rpm is None else check_positive("speed_rpm", speed_rpm, "rpm")
     given = _bearing(bearing)
+    unit = None if unit is None else check_acceleration_unit(unit)
     if suffix in (".mat", ".npz") and _is_cwru(p):
         if channel is not None and not isinstance(channel, str):
             raise ValueError(f"channel = {channel!r}: a CWRU file's channel is 'DE', 'FE' or 'BA'")
         rec = read_cwru(p, channel, fs=fs, speed_rpm=speed_rpm)
         _check_given_rate(fs, rec.fs, f"{p.name}, recorded at {rec.fs:g} Hz")
+        if unit is not None and unit != rec.unit:
+            raise ValueError(f"unit = {unit!r} contradicts {p.name}: CWRU records are in "
+                             f"{rec.unit}; leave unit out")
         if speed_rpm is not None and rec.speed_stored:
             rec = replace(rec, speed_rpm=speed_rpm, speed_stored=False)
         return rec if given is None else replace(rec, bearing=given)
     stored_rpm = None
     if suffix in (".mat", ".npz"):
         x, rate, stored_rpm, name = _variables(p, channel, fs)
-        unit = "(as recorded)"
+        file_unit = "(as recorded)"
     elif suffix == ".wav":
         x, rate, name = _wav(p, channel)
         _check_given_rate(fs, rate, f"{p.name}, recorded at {rate:g} Hz")
-        unit = "(full scale)"
+        file_unit = "(full scale)"
     else:
         x, rate, name = _table(p, channel, fs)
-        unit = "(as recorded)"
+        file_unit = "(as recorded)"
     from_file = speed_rpm is None and stored_rpm is not None
     if from_file:
         speed_rpm = check_positive(f"{p.name}: stored rpm", stored_rpm, "rpm")
@@ -145,7 +157,8 @@ def read_record(path: str | Path, *, fs: float | None = None, speed_rpm: float |
         raise ValueError(f"{p.name} does not hold its " + " or its ".join(w for _, w in missing)
                          + "; give " + " and ".join(n for n, _ in missing))
     return MeasuredRecord(signal=x, fs=float(rate), speed_rpm=float(speed_rpm), bearing=given,
-                          condition="unknown", record=None, channel=name, unit=unit,
+                          condition="unknown", record=None, channel=name,
+                          unit=file_unit if unit is None else unit,
                           source=str(p), speed_stored=from_file, path=str(p))
 
 

@@ -7,7 +7,8 @@ Modules: ``spectra`` (amplitude spectrum, PSD, STFT, run-up waterfall), ``tacho`
 tacho pulses), ``order`` (computed order tracking, order spectra and cuts), ``vold_kalman``
 (Vold-Kalman order filter), ``envelope`` (envelope spectra, squared envelope spectrum, kurtogram),
 ``cepstrum`` (real cepstrum, cepstrum pre-whitening), ``separation`` (discrete/random separation),
-``frf`` (FRF estimation, modal identification from an impact test), ``checks`` (input validation
+``frf`` (FRF estimation, modal identification from an impact test), ``levels`` (overall
+levels: RMS, peak, crest factor, kurtosis, RMS velocity in the ISO 2954 band), ``checks`` (input validation
 of records). The package knows no model: it imports no bearing, rotor or dynamics module.
 
 References: Randall, *Vibration-based Condition Monitoring*, Wiley, 2011; Brandt, *Noise and
@@ -34,6 +35,7 @@ from .envelope import (
     squared_envelope_spectrum,
 )
 from .frf import FRF, frf, identify_modes, pick_peaks
+from .levels import OverallLevels, acceleration_in_si, band_velocity_rms, overall_levels
 from .order import (
     OrderCut,
     OrderMap,
@@ -67,12 +69,15 @@ __all__ = [
     "OrderMap",
     "OrderSpectrum",
     "OrderTrack",
+    "OverallLevels",
     "Spectrogram",
     "Spectrum",
     "SquaredEnvelopeSpectrum",
     "TachoSpeed",
     "VoldKalmanOrder",
+    "acceleration_in_si",
     "amplitude_spectrum",
+    "band_velocity_rms",
     "cepstrum_prewhiten",
     "discrete_random_separation",
     "envelope",
@@ -85,6 +90,7 @@ __all__ = [
     "order_spectrum",
     "order_track",
     "order_waterfall",
+    "overall_levels",
     "pick_peaks",
     "psd",
     "real_cepstrum",

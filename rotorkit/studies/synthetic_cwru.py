@@ -57,6 +57,7 @@ from .._validation import (
     check_positive,
     check_positive_int,
 )
+from ..signals.levels import STANDARD_GRAVITY
 
 __all__ = ["CWRU_SPEEDS_RPM", "FAULT_CLASSES", "RecordSpec", "read_record", "synthetic_record",
            "write_cwru_records"]
@@ -67,7 +68,6 @@ CWRU_SPEEDS_RPM = {0: 1797.0, 1: 1772.0, 2: 1750.0, 3: 1730.0}
 FAULT_CLASSES = {"normal": "Normal", "outer": "OR", "inner": "IR", "ball": "B"}
 #: Transmission path: (frequency Hz, damping ratio, gain) of its modes (see the module docstring).
 PATH_MODES = ((2900.0, 0.03, 1.0), (4200.0, 0.04, 0.7), (5300.0, 0.05, 0.4))
-_G = 9.80665
 
 
 @dataclass(frozen=True)
@@ -169,7 +169,7 @@ def synthetic_record(spec: RecordSpec, background: np.ndarray | None = None
     out: dict = {"snr_db": {}}
     for key, col in (("DE", 0), ("FE", 1)):
         x = _path(res.acceleration[k0:, col] - res.acceleration[k0:, col].mean(), spec.fs,
-                  rng) / _G
+                  rng) / STANDARD_GRAVITY
         if background is None:
             noise = rng.standard_normal(x.shape) * spec.noise_g
         else:
