@@ -276,50 +276,28 @@ def _read(path: Path, args: argparse.Namespace):
 
 
 def _levels(rec):
-    """(:class:`~rotorkit.signals.levels.OverallLevels` or None, the unit of its acceleration
-    levels, why there are none): the levels in SI where the record's unit is known, else in the
-    record's own unit (and its velocity, in that unit times s, is not shown)."""
-    from .signals.levels import ACCELERATION_UNITS, acceleration_in_si, overall_levels
+    """The record's :class:`~rotorkit.signals.levels.LevelsReport`; its hint names --unit."""
+    from .signals.levels import levels_report
 
-    known = rec.unit in ACCELERATION_UNITS
-    try:
-        x = acceleration_in_si(rec.signal, rec.unit) if known else rec.signal
-        return overall_levels(x, rec.fs), "m/s^2" if known else rec.unit, None
-    except ValueError as exc:
-        return None, None, str(exc)
+    return levels_report(rec.signal, rec.fs, rec.unit,
+                         unit_hint="give --unit (g, m/s^2 or mm/s^2) to have it in mm/s")
 
 
-def _levels_text(rec) -> str:
-    """The record's overall levels in one line (or why there are none)."""
-    lv, unit, why = _levels(rec)
-    if lv is None:
-        return f"levels: not computed ({why})"
-    si = unit == "m/s^2"
-    text = (f"levels{'' if si else ' ' + unit}: {lv.acceleration_rms:.3g}{' m/s^2' if si else ''} RMS, "
-            f"{lv.acceleration_peak:.3g}{' m/s^2' if si else ''} peak, crest factor {lv.crest_factor:.2f}, "
-            f"kurtosis {lv.kurtosis:.2f}; ")
-    lo, hi = lv.velocity_band_hz
-    if si:
-        return text + f"velocity {1e3 * lv.velocity_rms:.3g} mm/s RMS ({lo:g}-{hi:g} Hz, ISO 2954)"
-    return text + "velocity: give --unit (g, m/s^2 or mm/s^2) to have it in mm/s"
-
-
-def _csv_rows(table: pd.DataFrame, path: Path, rec) -> pd.DataFrame:
+def _csv_rows(table: pd.DataFrame, path: Path, report) -> pd.DataFrame:
     """The diagnosis table as CSV rows: the file first, the band as two numbers, the record's
     overall levels on each of its rows (``level_unit`` says theirs; velocity only in SI)."""
     bands = table["band_hz"]
     rows = table.drop(columns=["band_hz"]).assign(
         band_low_hz=[b[0] if b else float("nan") for b in bands],
         band_high_hz=[b[1] if b else float("nan") for b in bands])
-    lv, unit, _ = _levels(rec)
-    nan = float("nan")
+    lv, nan = report.levels, float("nan")
     rows = rows.assign(
-        level_unit=unit or "",
+        level_unit=report.unit if lv else "",
         acceleration_rms=lv.acceleration_rms if lv else nan,
         acceleration_peak=lv.acceleration_peak if lv else nan,
         crest_factor=lv.crest_factor if lv else nan,
         kurtosis=lv.kurtosis if lv else nan,
-        velocity_rms_mm_s=1e3 * lv.velocity_rms if lv and unit == "m/s^2" else nan)
+        velocity_rms_mm_s=1e3 * lv.velocity_rms if report.in_si else nan)
     rows.insert(0, "file", str(path))
     return rows
 
@@ -351,9 +329,10 @@ def _diagnose_report(args: argparse.Namespace) -> str:
         return _diagnose_batch(files, args, alpha)
     rec = _read(files[0], args)
     table = _diagnose(rec, args, alpha, files[0].name)
+    levels = _levels(rec)
     if args.out is not None:
-        _write_csv([_csv_rows(table, files[0], rec)], args.out)
-    return _single_report(rec, table, args, alpha)
+        _write_csv([_csv_rows(table, files[0], levels)], args.out)
+    return _single_report(rec, table, args, alpha, levels)
 
 
 def _describe_record(rec, args: argparse.Namespace) -> str:
@@ -362,12 +341,12 @@ def _describe_record(rec, args: argparse.Namespace) -> str:
             f"({speed}); bearing {rec.bearing.name or '(given geometry)'}")
 
 
-def _single_report(rec, table: pd.DataFrame, args: argparse.Namespace, alpha: float) -> str:
+def _single_report(rec, table: pd.DataFrame, args: argparse.Namespace, alpha: float, levels) -> str:
     """One record: the verdict, a line per hypothesis, the evidence."""
     head = [
         f"Diagnosis of {Path(rec.path).name}",
         f"  {_describe_record(rec, args)}",
-        f"  {_levels_text(rec)}",
+        f"  {levels.text}",
         "",
         f"verdict: {table.attrs['verdict']} (confidence {table.attrs['confidence']:.3f}; "
         f"false-alarm rate {alpha:g})",
@@ -418,12 +397,13 @@ def _diagnose_batch(files: list[Path], args: argparse.Namespace, alpha: float) -
             verdicts[verdict] += 1
             found_hz = table.loc[table["fault"] == verdict, "frequency_found_hz"]
             found = f"{found_hz.iloc[0]:.2f} Hz" if len(found_hz) and pd.notna(found_hz.iloc[0]) else "-"
-            row = _csv_rows(table, path, rec)
-            kurt, vel = row["kurtosis"].iloc[0], row["velocity_rms_mm_s"].iloc[0]
+            levels = _levels(rec)
+            lv = levels.levels
+            kurt = "-" if lv is None else f"{lv.kurtosis:.2f}"
+            vel = f"{1e3 * lv.velocity_rms:.3g}" if levels.in_si else "-"
             print(f"  {path.name:<{width}}  {verdict:<16}  {table.attrs['confidence']:>10.3f}  "
-                  f"{found:>17}  {'-' if kurt != kurt else f'{kurt:.2f}':>8}  "
-                  f"{'-' if vel != vel else f'{vel:.3g}':>10}  {_describe_record(rec, args)}", flush=True)
-            rows.append(row)
+                  f"{found:>17}  {kurt:>8}  {vel:>10}  {_describe_record(rec, args)}", flush=True)
+            rows.append(_csv_rows(table, path, levels))
     finally:  # also on Ctrl-C: what was diagnosed is kept
         if args.out is not None and rows:
             _write_csv(rows, args.out)

@@ -90,3 +90,33 @@ def test_explorer_reads_a_data_collectors_folder(tmp_path, capsys):
     with pytest.raises(ValueError, match=r"speed_rpm = -1 rpm is out of range"):
         diagnosis_explorer(tmp_path, speed_rpm=-1.0)
     plt.close("all")
+
+
+def test_explorer_shows_the_record_s_levels(tmp_path, capsys):
+    """Beside the verdict, the record's overall levels: in SI for a CWRU record (in g), for a
+    table only with the explorer's unit=, and a CWRU record in the same folder keeps its g."""
+    import pytest
+
+    from rotorkit.signals.levels import acceleration_in_si, overall_levels
+
+    rec = load_cwru(130)
+    x = rec.signal[:36000]
+    (tmp_path / "pump3.csv").write_text("time,accel\n" + "\n".join(
+        f"{i / rec.fs:.9f},{v:.9g}" for i, v in enumerate(x)))
+    np.savez_compressed(tmp_path / "12k_Drive_End_IR007_0_105.npz", DE_time=load_cwru(105).signal,
+                        rpm=1797.0, fs=12000.0, record=105)
+    box = diagnosis_explorer(tmp_path, "pump3.csv", speed_rpm=rec.speed_rpm)
+    box.controls["bearing"].value = "6205-2RS JEM"
+    out = capsys.readouterr().out
+    assert "levels (as recorded):" in out and "give the explorer unit=" in out
+    box = diagnosis_explorer(tmp_path, "pump3.csv", speed_rpm=rec.speed_rpm, unit="g")
+    box.controls["bearing"].value = "6205-2RS JEM"
+    expected = overall_levels(acceleration_in_si(x, "g"), rec.fs)
+    line = next(t for t in capsys.readouterr().out.splitlines() if t.startswith("levels:"))
+    assert f"kurtosis {expected.kurtosis:.2f}" in line
+    assert f"velocity {1e3 * expected.velocity_rms:.3g} mm/s" in line
+    box.controls["record"].value = str(tmp_path / "12k_Drive_End_IR007_0_105.npz")
+    assert box.result.attrs["verdict"] == "inner" and box.record.unit == "g"
+    with pytest.raises(ValueError, match=r"unit = 'G' is not an acceleration unit"):
+        diagnosis_explorer(tmp_path, unit="G")
+    plt.close("all")

@@ -39,7 +39,7 @@ from .._validation import check_positive, describe
 from ..signals.levels import check_acceleration_unit
 from .cwru import MeasuredRecord, read_cwru
 
-__all__ = ["RECORD_SUFFIXES", "TIME_COLUMNS", "read_record", "record_files"]
+__all__ = ["RECORD_SUFFIXES", "TIME_COLUMNS", "is_cwru_record", "read_record", "record_files"]
 
 #: File types :func:`read_record` reads.
 RECORD_SUFFIXES: tuple[str, ...] = (".mat", ".npz", ".csv", ".txt", ".wav")
@@ -124,7 +124,7 @@ def read_record(path: str | Path, *, fs: float | None = None, speed_rpm: float |
     speed_rpm = None if speed_rpm is None else check_positive("speed_rpm", speed_rpm, "rpm")
     given = _bearing(bearing)
     unit = None if unit is None else check_acceleration_unit(unit)
-    if suffix in (".mat", ".npz") and _is_cwru(p):
+    if is_cwru_record(p):
         if channel is not None and not isinstance(channel, str):
             raise ValueError(f"channel = {channel!r}: a CWRU file's channel is 'DE', 'FE' or 'BA'")
         rec = read_cwru(p, channel, fs=fs, speed_rpm=speed_rpm)
@@ -162,11 +162,13 @@ def read_record(path: str | Path, *, fs: float | None = None, speed_rpm: float |
                           source=str(p), speed_stored=from_file, path=str(p))
 
 
-def _is_cwru(p: Path) -> bool:
-    """True for a CWRU record: its variables (``X<record>_<channel>_time``; an archive's
-    ``<channel>_time`` or ``record``) or its name say so."""
+def is_cwru_record(p: Path) -> bool:
+    """True for a CWRU record: a MATLAB file or NumPy archive whose variables
+    (``X<record>_<channel>_time``; an archive's ``<channel>_time`` or ``record``) or name say so."""
     from .cwru_files import _MAT_TIME, parse_cwru_name
 
+    if p.suffix.lower() not in (".mat", ".npz"):
+        return False
     if parse_cwru_name(p).record is not None:
         return True
     names = _variable_names(p)

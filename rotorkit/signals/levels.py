@@ -38,10 +38,12 @@ __all__ = [
     "ACCELERATION_UNITS",
     "ISO_2954_BAND_HZ",
     "STANDARD_GRAVITY",
+    "LevelsReport",
     "OverallLevels",
     "acceleration_in_si",
     "band_velocity_rms",
     "check_acceleration_unit",
+    "levels_report",
     "overall_levels",
 ]
 
@@ -213,3 +215,64 @@ def overall_levels(acceleration: Any, fs: float, *,
     return OverallLevels(acceleration_rms=rms, acceleration_peak=peak, crest_factor=peak / rms,
                          kurtosis=kurtosis(a), velocity_rms=velocity, velocity_band_hz=band,
                          resolution_hz=fs / nperseg)
+
+
+@dataclass(frozen=True)
+class LevelsReport:
+    """The overall levels of a record, in SI where its unit is known, and the line that shows
+    them (:func:`levels_report`).
+
+    Attributes
+    ----------
+    levels : OverallLevels or None
+        The levels, None when they cannot be computed (``text`` says why). In SI units when the
+        record's unit is one of :data:`ACCELERATION_UNITS`, else in the record's own unit.
+    unit : str
+        ``"m/s^2"``, or the record's own unit label (then the velocity is not shown).
+    text : str
+        One line: ``levels: ... RMS, ... peak, crest factor ..., kurtosis ...; velocity ...``.
+    """
+
+    levels: OverallLevels | None
+    unit: str
+    text: str
+
+    @property
+    def in_si(self) -> bool:
+        """True when the levels are in m/s^2 (and the velocity in m/s)."""
+        return self.levels is not None and self.unit == "m/s^2"
+
+
+def levels_report(x: Any, fs: float, unit: str, *, unit_hint: str) -> LevelsReport:
+    """The overall levels of a record whose samples are in ``unit``, with a line to show.
+
+    A record in an acceleration unit (``"g"``, ``"m/s^2"``, ``"mm/s^2"``) gets its levels in SI
+    and its velocity in mm/s; one in any other unit (a table's ``"(as recorded)"``) gets RMS,
+    peak, crest factor and kurtosis in that unit, and ``unit_hint`` where the velocity would be.
+    A record the levels cannot be computed for (constant, too short for the velocity band, a
+    rate too low for it) gets a line that says why, not an exception: the levels are shown
+    beside a diagnosis that may still be made.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(20000) / 10000.0
+    >>> report = levels_report(0.1 * np.sin(2 * np.pi * 100.0 * t), 10000.0, "g", unit_hint="-")
+    >>> for part in report.text.split("; "):
+    ...     print(part)
+    levels: 0.693 m/s^2 RMS, 0.981 m/s^2 peak, crest factor 1.41, kurtosis 1.50
+    velocity 1.1 mm/s RMS (10-1000 Hz, ISO 2954)
+    """
+    si = isinstance(unit, str) and unit in ACCELERATION_UNITS
+    try:
+        lv = overall_levels(acceleration_in_si(x, unit) if si else x, fs)
+    except ValueError as exc:
+        return LevelsReport(None, "m/s^2" if si else str(unit), f"levels: not computed ({exc})")
+    a_unit = " m/s^2" if si else ""
+    text = (f"levels{'' if si else ' ' + str(unit)}: {lv.acceleration_rms:.3g}{a_unit} RMS, "
+            f"{lv.acceleration_peak:.3g}{a_unit} peak, crest factor {lv.crest_factor:.2f}, "
+            f"kurtosis {lv.kurtosis:.2f}; ")
+    lo, hi = lv.velocity_band_hz
+    text += (f"velocity {1e3 * lv.velocity_rms:.3g} mm/s RMS ({lo:g}-{hi:g} Hz, ISO 2954)" if si
+             else f"velocity: {unit_hint}")
+    return LevelsReport(lv, "m/s^2" if si else str(unit), text)

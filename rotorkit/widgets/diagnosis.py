@@ -14,10 +14,11 @@ from .._validation import check_positive
 from ..bearings.catalog import bearing_catalog
 from ..bearings.geometry import BallBearing
 from ..datasets.cwru import CWRU_RECORDS
-from ..datasets.records import read_record, record_files
+from ..datasets.records import is_cwru_record, read_record, record_files
 from ..diagnosis.envelope_diagnosis import diagnose
 from ..paths import data_dir
 from ..plotting.diagnosis import plot_diagnosis
+from ..signals.levels import check_acceleration_unit, levels_report
 
 __all__ = ["diagnosis_explorer"]
 
@@ -41,11 +42,13 @@ def _matches(label: str, record: str | int) -> bool:
 
 
 def diagnosis_explorer(folder: str | Path | None = None, record: str | int | None = None, *,
-                       speed_rpm: float | None = None, fs: float | None = None) -> w.VBox:
+                       speed_rpm: float | None = None, fs: float | None = None,
+                       unit: str | None = None) -> w.VBox:
     """Record drop-down (the files of ``folder``; default: the shipped excerpts), the
     "band from kurtogram" check box, band sliders (Hz) and bearing drop-down over
     :func:`diagnose`; shows the verdict, the ranked table and :func:`plot_diagnosis` with the band
-    in the record's spectrum.
+    in the record's spectrum, with the record's overall levels (RMS, crest factor, kurtosis, RMS
+    velocity: :func:`rotorkit.signals.levels.levels_report`).
 
     Parameters
     ----------
@@ -60,6 +63,9 @@ def diagnosis_explorer(folder: str | Path | None = None, record: str | int | Non
         Shaft speed, rpm (> 0), for records that do not hold it (replaces a CWRU record's).
     fs : float, optional
         Sampling rate, Hz (> 0), for tables without a time column.
+    unit : str, optional
+        Acceleration unit of records that do not state one (``"g"``, ``"m/s^2"``, ``"mm/s^2"``),
+        for their levels in SI units and their velocity in mm/s; CWRU records are in g.
 
     Returns
     -------
@@ -69,6 +75,7 @@ def diagnosis_explorer(folder: str | Path | None = None, record: str | int | Non
     """
     speed_rpm = None if speed_rpm is None else check_positive("speed_rpm", speed_rpm, "rpm")
     fs = None if fs is None else check_positive("fs", fs, "Hz")
+    unit = None if unit is None else check_acceleration_unit(unit)
     options = _record_options(folder)
     chosen = [path for label, path in options if record is not None and _matches(label, record)]
     if record is not None and not chosen:
@@ -93,7 +100,8 @@ def diagnosis_explorer(folder: str | Path | None = None, record: str | int | Non
         if key not in loaded:
             if any(k[0] != path for k in loaded):
                 loaded.clear()
-            loaded[key] = read_record(path, fs=fs, speed_rpm=speed_rpm, bearing=designation)
+            loaded[key] = read_record(path, fs=fs, speed_rpm=speed_rpm, bearing=designation,
+                                      unit=None if is_cwru_record(Path(path)) else unit)
         rec = loaded[key]
         return rec if designation is None else replace(rec, bearing=BallBearing.from_catalog(designation))
 
@@ -119,6 +127,9 @@ def diagnosis_explorer(folder: str | Path | None = None, record: str | int | Non
             print(f"record {name} ({rec.condition}, {rec.channel}, {rec.fs:g} Hz, "
                   f"{rec.speed_rpm:g} rpm, grade {rec.grade or '-'}): verdict {result.attrs['verdict']}, "
                   f"confidence {result.attrs['confidence']:.3f}")
+            print(levels_report(rec.signal, rec.fs, rec.unit,
+                                unit_hint="give the explorer unit= ('g', 'm/s^2' or 'mm/s^2') to "
+                                "have it in mm/s").text)
             display(result.drop(columns=["evidence", "verdict", "confidence"]).round(3))
             fig = plot_diagnosis(result, signal=rec.signal, fs=rec.fs)
             display(fig)
