@@ -128,3 +128,23 @@ def test_bad_input_is_named(call, match):
 def test_the_module_names_its_band_and_units():
     assert levels.ISO_2954_BAND_HZ == (10.0, 1000.0)
     assert set(levels.ACCELERATION_UNITS) == {"m/s^2", "mm/s^2", "g"}
+
+
+def test_an_integrated_spectrum_has_each_line_over_omega():
+    """Velocity and displacement amplitudes of on-bin sinusoids: A / (2 pi f) and A / (2 pi f)^2;
+    the mean has none."""
+    from rotorkit.signals import amplitude_spectrum, integrate_spectrum
+
+    a = 2.0 + 3.0 * np.sin(2 * np.pi * 30.0 * T) + 0.5 * np.sin(2 * np.pi * 400.0 * T)
+    spec = amplitude_spectrum(a, FS)
+    v, d = integrate_spectrum(spec), integrate_spectrum(spec, times=2)
+    k30, k400 = int(30.0 * T.size / FS), int(400.0 * T.size / FS)
+    assert v.amplitude[k30] == pytest.approx(3.0 / (2 * np.pi * 30.0), rel=1e-9)
+    assert v.amplitude[k400] == pytest.approx(0.5 / (2 * np.pi * 400.0), rel=1e-9)
+    assert d.amplitude[k30] == pytest.approx(3.0 / (2 * np.pi * 30.0) ** 2, rel=1e-9)
+    assert v.amplitude[0] == d.amplitude[0] == 0.0
+    assert (v.scaling, v.window) == (spec.scaling, spec.window)
+    with pytest.raises(ValueError, match=r"times = 3 is not valid; valid values: 1 \(velocity\)"):
+        integrate_spectrum(spec, times=3)
+    with pytest.raises(ValueError, match=r"spectrum must be a Spectrum from amplitude_spectrum\(\)"):
+        integrate_spectrum(a)

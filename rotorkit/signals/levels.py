@@ -2,7 +2,7 @@
 
 * acceleration RMS and peak (about the mean), crest factor (peak / RMS) and kurtosis (Pearson's:
   3 for Gaussian noise, 1.5 for a sinusoid; impacts from a bearing defect raise both: Randall,
-  *Vibration-based Condition Monitoring*, 2011, sec. 5.2);
+  *Vibration-based Condition Monitoring*, 2011, ch. 5 on rolling-element bearings);
 * RMS vibration velocity in a band, the broadband quantity of machine-vibration evaluation. An
   instrument for it "shall at least measure r.m.s. vibration velocity over the frequency range of
   10 to 1000 Hz", band-limited by a high-pass and a low-pass third-order Butterworth filter (ISO

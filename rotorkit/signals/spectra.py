@@ -23,7 +23,7 @@ import pandas as pd
 import scipy.fft
 import scipy.signal
 
-from .._validation import check_finite_array
+from .._validation import check_finite_array, describe
 from .checks import check_fs, check_nperseg, check_overlap, check_record, check_same_length
 from .tacho import speed_at_samples, speed_from_tacho
 
@@ -32,6 +32,7 @@ __all__ = [
     "Spectrogram",
     "Spectrum",
     "amplitude_spectrum",
+    "integrate_spectrum",
     "psd",
     "runup_waterfall",
     "spectrogram",
@@ -238,6 +239,44 @@ def amplitude_spectrum(
     spec = scipy.fft.rfft(_detrend(x, detrend) * w)
     return Spectrum(scipy.fft.rfftfreq(n, 1.0 / fs), scale_rfft(spec, w, n, scaling, fs), scaling,
                     window)
+
+
+def integrate_spectrum(spectrum: Spectrum, times: int = 1) -> Spectrum:
+    """An acceleration spectrum as a velocity (``times=1``) or displacement (``times=2``) one.
+
+    Each line of amplitude A at f > 0 becomes A / (2 pi f)^times: a sinusoid's velocity and
+    displacement amplitudes (Brandt 2011, sec. 2.2; ISO 10816-1:1995, annex A). The mean (f = 0)
+    has no velocity and is set to zero; lines below about 2 Hz grow without bound, which is why a
+    broadband velocity is band-limited (:func:`rotorkit.signals.levels.band_velocity_rms`).
+
+    Parameters
+    ----------
+    spectrum : Spectrum
+        From :func:`amplitude_spectrum`, in m/s^2.
+    times : {1, 2}
+        1: velocity (m/s); 2: displacement (m).
+
+    Returns
+    -------
+    Spectrum
+        Same bins, scaling and window.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(1000) / 1000.0
+    >>> v = integrate_spectrum(amplitude_spectrum(2.0 * np.sin(2 * np.pi * 50.0 * t), 1000.0))
+    >>> round(float(v.amplitude[50] * 2 * np.pi * 50.0), 6)
+    2.0
+    """
+    if not isinstance(spectrum, Spectrum):
+        raise ValueError(f"spectrum must be a Spectrum from amplitude_spectrum(); got {describe(spectrum)}")
+    if isinstance(times, bool) or times not in (1, 2):
+        raise ValueError(f"times = {times!r} is not valid; valid values: 1 (velocity), 2 (displacement)")
+    f = spectrum.frequency_hz
+    gain = np.zeros_like(f)
+    gain[f > 0] = (2.0 * np.pi * f[f > 0]) ** -float(times)
+    return Spectrum(f, spectrum.amplitude * gain, spectrum.scaling, spectrum.window)
 
 
 def psd(
