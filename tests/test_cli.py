@@ -356,3 +356,11 @@ def test_diagnose_reports_the_record_s_overall_levels(capsys, tmp_path):
                        "--unit", "m/s^2")
     assert code == 2 and "--unit = 'm/s^2' contradicts 130_DE_12k_10s.npz" in err
     assert "leave --unit out" in err
+
+
+def test_the_unit_option_offers_the_units_the_levels_know():
+    from rotorkit.signals.levels import ACCELERATION_UNITS
+
+    diagnose = build_parser()._subparsers._group_actions[0].choices["diagnose"]
+    unit = next(a for a in diagnose._actions if a.dest == "unit")
+    assert tuple(unit.choices) == tuple(ACCELERATION_UNITS)
