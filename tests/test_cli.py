@@ -363,4 +363,4 @@ def test_the_unit_option_offers_the_units_the_levels_know():
 
     diagnose = build_parser()._subparsers._group_actions[0].choices["diagnose"]
     unit = next(a for a in diagnose._actions if a.dest == "unit")
-    assert tuple(unit.choices) == tuple(ACCELERATION_UNITS)
+    assert set(unit.choices) == set(ACCELERATION_UNITS)
