@@ -641,6 +641,12 @@ SIGNAL_CASES = [
     case(sig.overall_levels, "acceleration", ValueError, r"is flat \(zero variance", FLAT, FS),
     case(sig.overall_levels, "acceleration", ValueError, r"contains nan m/s\^2", np.r_[X[:-1], NAN], FS),
     case(sig.band_velocity_rms, "band_hz", ValueError, r"f_low < f_high", X, FS, (300.0, 100.0)),
+    case(sig.synchronous_phasor, "angle", ValueError, r"give exactly one of tacho \(a pulse train\) and "
+         r"angle", X, FS),
+    case(sig.synchronous_phasor, "order", ValueError, r"order = 0 is out of range; valid range: "
+         r"integer >= 1", X, FS, angle=2 * np.pi * 10.0 * T, order=0),
+    case(sig.balance_correction, "trial_masses", ValueError, r"trial_masses = \[0.0\] kg: every trial "
+         r"mass must be > 0 kg", [1e-3], [[2e-3]], [0.0], [0.0]),
     case(sig.acceleration_in_si, "unit", ValueError, r"= 'G' is not an acceleration unit rotorkit "
          r"knows; valid: 'm/s\^2', 'mm/s\^2', 'g'", X, "G"),
 ]

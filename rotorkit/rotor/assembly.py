@@ -493,6 +493,14 @@ class Rotor:
         other._mats_cache = None
         return other
 
+    def with_elements(self, *elements) -> Rotor:
+        """The same machine plus ``elements`` (a balancing run's trial :class:`Unbalance` ...): every
+        node kept (one added at a new position), rigid if this rotor is; this one unchanged."""
+        other = Rotor(self.shaft, discs=self.discs, bearings=self.bearings, gravity=self.gravity,
+                      elements=[*self.unbalances, *self.point_masses, *self.bushings, *self.belts,
+                                *elements], extra_nodes=self.nodes)
+        return other.rigid() if self.is_rigid else other
+
     # ------------------------------------------------------------------ analyses
     def static_deflection(self) -> StaticDeflection:
         """Static deflection under gravity (along -y, ``self.gravity``), lateral freedoms only."""

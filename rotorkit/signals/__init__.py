@@ -8,7 +8,8 @@ tacho pulses), ``order`` (computed order tracking, order spectra and cuts), ``vo
 (Vold-Kalman order filter), ``envelope`` (envelope spectra, squared envelope spectrum, kurtogram),
 ``cepstrum`` (real cepstrum, cepstrum pre-whitening), ``separation`` (discrete/random separation),
 ``frf`` (FRF estimation, modal identification from an impact test), ``levels`` (overall
-levels: RMS, peak, crest factor, kurtosis, RMS velocity in the ISO 2954 band), ``checks`` (input validation
+levels: RMS, peak, crest factor, kurtosis, RMS velocity in the ISO 2954 band), ``balancing``
+(1x phasors, influence-coefficient balancing), ``checks`` (input validation
 of records). The package knows no model: it imports no bearing, rotor or dynamics module.
 
 References: Randall, *Vibration-based Condition Monitoring*, Wiley, 2011; Brandt, *Noise and
@@ -23,6 +24,7 @@ Vibration Analysis*, Wiley, 2011; Antoni, MSSP 21 (2007) 108-124; Ewins, *Modal 
 
 from __future__ import annotations
 
+from .balancing import BalanceCorrection, balance_correction, influence_coefficients, synchronous_phasor
 from .cepstrum import cepstrum_prewhiten, real_cepstrum
 from .envelope import (
     EnvelopeSpectrum,
@@ -63,6 +65,7 @@ from .vold_kalman import VoldKalmanOrder, vold_kalman_order
 __all__ = [
     "FRF",
     "PSD",
+    "BalanceCorrection",
     "DiscreteRandomSeparation",
     "EnvelopeSpectrum",
     "Kurtogram",
@@ -78,6 +81,7 @@ __all__ = [
     "VoldKalmanOrder",
     "acceleration_in_si",
     "amplitude_spectrum",
+    "balance_correction",
     "band_velocity_rms",
     "cepstrum_prewhiten",
     "discrete_random_separation",
@@ -85,6 +89,7 @@ __all__ = [
     "envelope_spectrum",
     "frf",
     "identify_modes",
+    "influence_coefficients",
     "integrate_spectrum",
     "kurtogram",
     "kurtosis",
@@ -100,5 +105,6 @@ __all__ = [
     "spectrogram",
     "speed_from_tacho",
     "squared_envelope_spectrum",
+    "synchronous_phasor",
     "vold_kalman_order",
 ]
