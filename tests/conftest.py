@@ -21,8 +21,9 @@ def pytest_collection_modifyitems(config, items):
     selenium present), that notebook's nbval cells are deselected: the browser test runs every cell
     as well (and fails on any error, as ``--nbval-lax`` does) and checks more. Without a browser,
     nbval runs the notebooks. Then, for the two xdist workers (``--dist loadscope
-    --no-loadscope-reorder`` hands out modules and notebooks in this order): the browser test
-    (one module, a few minutes), the notebooks under nbval, then the rest in their usual order."""
+    --no-loadscope-reorder`` hands out modules and notebooks in this order): the browser tests
+    (two modules, the lessons and the solutions, a few minutes each, one on each worker), the
+    notebooks under nbval, then the rest in their usual order."""
     in_browser = _notebooks_run_in_the_browser(items)
     if in_browser:
         dropped = [item for item in items if _file(item) in in_browser]

@@ -24,10 +24,15 @@ from __future__ import annotations
 
 import contextlib
 import json
+import os
 import re
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+#: Where the screenshots, page text and state of a failing notebook go.
+ARTIFACTS = Path(os.environ.get("ROTORKIT_BROWSER_ARTIFACTS", ROOT / "test-artifacts" / "browser"))
 
 # Mime types and class names of JupyterLab 4 and ipywidgets 8 that the checks rely on.
 STDERR_SELECTOR = '[data-mime-type="application/vnd.jupyter.stderr"]'
@@ -424,11 +429,16 @@ def notebook_problems(driver, run: NotebookRun, explorer_timeout_s: float = 120.
     return problems
 
 
+def artifact_stem(path: str) -> str:
+    """The file-name stem of a notebook's artefacts: its path with ``/`` as ``__``."""
+    return path.replace("/", "__").removesuffix(".ipynb")
+
+
 def save_artifacts(driver, run: NotebookRun, problems: list[Problem], folder: Path) -> list[Path]:
     """Screenshots of the cells with problems (or of the page), the notebook's text as shown, the
     state read back and the browser's console log, saved into ``folder``; the files written."""
     folder.mkdir(parents=True, exist_ok=True)
-    stem = run.path.replace("/", "__").removesuffix(".ipynb")
+    stem = artifact_stem(run.path)
     saved = []
 
     def write(name: str, text: str) -> None:
@@ -454,3 +464,32 @@ def save_artifacts(driver, run: NotebookRun, problems: list[Problem], folder: Pa
     with contextlib.suppress(Exception):
         write(f"{stem}.console.txt", "\n".join(str(e) for e in driver.get_log("browser")))
     return saved
+
+
+def run_and_check(driver, lab, path: str, artifacts: Path, *, run_all_s: float = 420.0,
+                  explorer_s: float = 120.0) -> tuple[NotebookRun, list[Problem], list[Path]]:
+    """Run All of ``path``, the checks, the artefacts of any problem (into ``artifacts``), and the
+    notebook closed; its kernel must be gone after. Defaults: nb04/nb05 run in about 30-55 s on a
+    busy 2-core machine; the slowest explorer (the rig run-up) reacts in about 5 s."""
+    run = run_notebook(driver, path, timeout_s=run_all_s)
+    try:
+        problems = notebook_problems(driver, run, explorer_s)
+        saved = save_artifacts(driver, run, problems, artifacts) if problems else []
+    finally:
+        close_notebook(driver)
+    assert not lab.running_kernels(), f"kernels still running after closing {path}"
+    return run, problems, saved
+
+
+def report_or_fail(path: str, run: NotebookRun, problems: list[Problem], saved: list[Path],
+                   artifacts: Path) -> None:
+    """Print the notebook's timings; fail with its problems and where their artefacts are."""
+    import pytest
+
+    summary = json.dumps([{k: e.get(k) for k in ("cell", "action", "reaction_s")} for e in run.explorers])
+    print(f"{path}: Run All {run.run_time_s:.1f} s; explorers {summary}")
+    if problems:
+        listing = "\n  ".join(map(str, problems))
+        pytest.fail(f"{path} in JupyterLab (Chromium):\n  {listing}\nscreenshots and page text in "
+                    f"{artifacts}: {', '.join(p.name for p in saved)}", pytrace=False)
+

@@ -1,11 +1,12 @@
-"""Every notebook, run in JupyterLab in a real (headless) Chromium, as a learner runs it.
+"""Every lesson notebook, run in JupyterLab in a real (headless) Chromium, as a learner runs it.
 
-One JupyterLab server (127.0.0.1, a free port, a random token, serving a scratch copy of
-``notebooks/``) and one Chromium serve the whole module; the notebooks run one after another, each
-closed and its kernel shut down after. For each notebook: Run All finishes, no output is an error
-or a traceback, every widget renders as a widget, and each explorer's output changes when one of
-its controls is moved (see ``notebook_checks``). On failure, screenshots, the page's text and the
-state read back go to ``test-artifacts/browser/`` (or ``$ROTORKIT_BROWSER_ARTIFACTS``).
+The module's JupyterLab server and Chromium (``lab_session.serve``) serve its notebooks one after
+another, each closed and its kernel shut down after; the worked solutions have a module of their
+own (``test_solutions_in_browser``), which runs on the other xdist worker at the same time. For
+each notebook: Run All finishes, no output is an error or a traceback, every widget renders as a
+widget, and each explorer's output changes when one of its controls is moved (see
+``notebook_checks``). On failure, screenshots, the page's text and the state read back go to
+``test-artifacts/browser/`` (or ``$ROTORKIT_BROWSER_ARTIFACTS``).
 
 Where this test runs, the notebooks' nbval cells are deselected (tests/conftest.py): every notebook
 runs once per session. Needs Debian's ``chromium`` and ``chromium-driver`` (``apt-get install
@@ -15,59 +16,19 @@ notebooks), unless ``ROTORKIT_REQUIRE_BROWSER`` is set (CI sets it), in which ca
 
 from __future__ import annotations
 
-import json
-import os
-import shutil
 from pathlib import Path
 
+import lab_session
 import pytest
-from lab_processes import Browser, Lab, browser_missing_reason, find_browser
-from notebook_checks import close_notebook, notebook_problems, open_lab, run_notebook, save_artifacts
+from notebook_checks import ARTIFACTS, ROOT, report_or_fail, run_and_check
 
-ROOT = Path(__file__).resolve().parents[2]
-NOTEBOOKS = sorted(p.relative_to(ROOT).as_posix() for p in
-                   [*ROOT.glob("notebooks/*.ipynb"), *ROOT.glob("notebooks/solutions/*.ipynb")])
-ARTIFACTS = Path(os.environ.get("ROTORKIT_BROWSER_ARTIFACTS", ROOT / "test-artifacts" / "browser"))
-RUN_ALL_TIMEOUT_S = 420.0        # nb04/nb05 run in about 30-55 s on a busy 2-core machine
-EXPLORER_TIMEOUT_S = 120.0       # the slowest explorer (the rig run-up) reacts in about 5 s
+NOTEBOOKS = sorted(p.relative_to(ROOT).as_posix() for p in ROOT.glob("notebooks/*.ipynb"))
 
 
 @pytest.fixture(scope="module")
 def lab_page(tmp_path_factory):
-    """(driver, server, served folder): one JupyterLab server and one Chromium showing its page."""
-    reason = browser_missing_reason()
-    if reason is not None:
-        if os.environ.get("ROTORKIT_REQUIRE_BROWSER", "").strip().lower() not in {"", "0", "false", "no"}:
-            pytest.fail(f"ROTORKIT_REQUIRE_BROWSER is set but {reason}", pytrace=False)
-        pytest.skip(f"browser test skipped: {reason}; set ROTORKIT_REQUIRE_BROWSER=1 to make this a failure")
-    for stale in ARTIFACTS.glob("notebooks__*"):      # what an earlier run left (save_artifacts names)
-        stale.unlink()
-    scratch = tmp_path_factory.mktemp("jupyterlab")
-    root = scratch / "root"
-    shutil.copytree(ROOT / "notebooks", root / "notebooks",
-                    ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"))
-    lab, browser = Lab(root, scratch), Browser(*find_browser(), scratch)
-    try:
-        lab.start()
-        browser.start()
-        open_lab(browser.driver, lab.url, lab.token)
-        yield browser.driver, lab, root
-    finally:
-        browser.stop()
-        lab.stop()
-
-
-def _run_and_check(lab_page, path: str, **limits):
-    driver, lab, _ = lab_page
-    run = run_notebook(driver, path, timeout_s=limits.get("run_all_s", RUN_ALL_TIMEOUT_S))
-    try:
-        problems = notebook_problems(driver, run, limits.get("explorer_s", EXPLORER_TIMEOUT_S))
-        folder = limits.get("artifacts", ARTIFACTS)
-        saved = save_artifacts(driver, run, problems, folder) if problems else []
-    finally:
-        close_notebook(driver)
-    assert not lab.running_kernels(), f"kernels still running after closing {path}"
-    return run, problems, saved
+    """(driver, server, served folder): this module's JupyterLab server and Chromium."""
+    yield from lab_session.serve(NOTEBOOKS, tmp_path_factory)
 
 
 _CHECKS_NOTEBOOK = [
@@ -93,13 +54,12 @@ def test_the_checks_catch_a_dead_explorer_an_error_and_a_widget_as_text(lab_page
     dead one, a widget shown as text and an error cell gets exactly those reported."""
     import nbformat
 
-    _, _, root = lab_page
+    driver, lab, root = lab_page
     nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(src) for src in _CHECKS_NOTEBOOK])
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     (root / "checks").mkdir(exist_ok=True)
     nbformat.write(nb, root / "checks" / "broken.ipynb")
-    run, problems, saved = _run_and_check(lab_page, "checks/broken.ipynb", explorer_s=30.0,
-                                          artifacts=tmp_path)
+    run, problems, saved = run_and_check(driver, lab, "checks/broken.ipynb", tmp_path, explorer_s=30.0)
     report = "\n".join(map(str, problems))
     by_cell = {p.cell for p in problems}
     assert [e["cell"] for e in run.explorers] == [1, 2], report
@@ -114,10 +74,5 @@ def test_the_checks_catch_a_dead_explorer_an_error_and_a_widget_as_text(lab_page
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[Path(p).stem for p in NOTEBOOKS])
 def test_notebook_in_the_browser(lab_page, path):
-    run, problems, saved = _run_and_check(lab_page, path)
-    summary = json.dumps([{k: e.get(k) for k in ("cell", "action", "reaction_s")} for e in run.explorers])
-    print(f"{path}: Run All {run.run_time_s:.1f} s; explorers {summary}")
-    if problems:
-        listing = "\n  ".join(map(str, problems))
-        pytest.fail(f"{path} in JupyterLab (Chromium):\n  {listing}\nscreenshots and page text in "
-                    f"{ARTIFACTS}: {', '.join(p.name for p in saved)}", pytrace=False)
+    driver, lab, _ = lab_page
+    report_or_fail(path, *run_and_check(driver, lab, path, ARTIFACTS), ARTIFACTS)
