@@ -154,6 +154,24 @@ def _check_load(bearing: BallBearing, kt: float, fx: float, fy: float, method: s
                     stacklevel=4)
 
 
+def _ball_angles(bearing: BallBearing, cage_angle: float) -> np.ndarray:
+    """Angles of the balls from +x, rad: ball 0 at ``cage_angle``, the others equally spaced."""
+    return cage_angle + 2.0 * math.pi * np.arange(bearing.n_balls) / bearing.n_balls
+
+
+def _solve(bearing: BallBearing, kt: float, cage: float, fx: float, fy: float, loads: np.ndarray):
+    """The load distribution kernel at one cage angle: ``loads`` filled with the ball loads (N),
+    returns (ux, uy, kxx, kxy, kyy, n_loaded); a RuntimeError if it did not converge."""
+    *solution, it = _k.load_distribution_jit(kt, bearing.radial_clearance, bearing.n_balls,
+                                             math.cos(bearing.contact_angle), cage, fx, fy, loads)
+    if it < 0:
+        raise RuntimeError(
+            f"static_load_distribution did not converge for radial_load = ({fx:g}, {fy:g}) N, "
+            f"cage_angle = {cage:g} rad"
+        )
+    return solution
+
+
 def static_load_distribution(
     bearing: BallBearing,
     radial_load,
@@ -193,19 +211,11 @@ def static_load_distribution(
     cage = check_finite("cage_angle", cage_angle, "rad")
     kt = _contact_total(bearing, method)
     loads = np.empty(bearing.n_balls)
-    ux, uy, kxx, kxy, kyy, n_loaded, it = _k.load_distribution_jit(
-        kt, bearing.radial_clearance, bearing.n_balls, math.cos(bearing.contact_angle),
-        cage, fx, fy, loads,
-    )
-    if it < 0:
-        raise RuntimeError(
-            f"static_load_distribution did not converge for radial_load = ({fx:g}, {fy:g}) N, "
-            f"cage_angle = {cage:g} rad"
-        )
+    ux, uy, kxx, kxy, kyy, n_loaded = _solve(bearing, kt, cage, fx, fy, loads)
     check_ball_load(bearing, float(loads.max()), _describe_load(fx, fy), method)
     f = math.hypot(fx, fy)
     defl = (ux * fx + uy * fy) / f if f > 0 else 0.0
-    angles = cage + 2.0 * math.pi * np.arange(bearing.n_balls) / bearing.n_balls
+    angles = _ball_angles(bearing, cage)
     return LoadDistribution(
         load=np.array([fx, fy]),
         displacement=np.array([ux, uy]),

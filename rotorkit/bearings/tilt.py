@@ -35,10 +35,16 @@ import math
 
 import numpy as np
 
-from .._kernels import hertz as _k
 from .._validation import check_positive_int
 from .geometry import BallBearing, check_bearing
-from .load_distribution import GRAVITY_LOAD_ANGLE, _check_load, _contact_total, _load_vector
+from .load_distribution import (
+    GRAVITY_LOAD_ANGLE,
+    _ball_angles,
+    _check_load,
+    _contact_total,
+    _load_vector,
+    _solve,
+)
 
 __all__ = ["groove_centres", "tilt_moment", "tilt_stiffness"]
 
@@ -96,18 +102,13 @@ def tilt_stiffness(bearing: BallBearing, radial_load, load_angle: float = GRAVIT
     r_ic, r_oc, a = groove_centres(bearing)
     kt = _contact_total(bearing, method)  # once: the load zone moves with the cage, K does not
     _check_load(bearing, kt, fx, fy, method)
-    cos_alpha = math.cos(bearing.contact_angle)
     q = np.empty(bearing.n_balls)
     out = np.zeros((2, 2))
     for cage in np.arange(n) * (2.0 * math.pi / bearing.n_balls / n):
-        *_, it = _k.load_distribution_jit(kt, bearing.radial_clearance, bearing.n_balls, cos_alpha,
-                                          float(cage), fx, fy, q)
-        if it < 0:
-            raise RuntimeError(f"the load distribution did not converge for radial_load = "
-                               f"({fx:g}, {fy:g}) N at cage angle {cage:g} rad")
+        _solve(bearing, kt, float(cage), fx, fy, q)
         delta = np.where(q > 0.0, (q / kt) ** (2.0 / 3.0), 0.0)
         w = q / (a + delta)
-        psi = cage + 2.0 * math.pi * np.arange(bearing.n_balls) / bearing.n_balls
+        psi = _ball_angles(bearing, float(cage))
         s, c = np.sin(psi), np.cos(psi)
         out += r_ic * r_oc * np.array([[np.sum(w * s * s), -np.sum(w * s * c)],
                                        [-np.sum(w * s * c), np.sum(w * c * c)]])
@@ -142,7 +143,7 @@ def tilt_moment(bearing: BallBearing, displacement, tilt, cage_angle: float = 0.
     k = contact_stiffness(bearing, method).total
     ux, uy = (float(v) for v in displacement)
     tx, ty = (float(v) for v in tilt)
-    psi = cage_angle + 2.0 * math.pi * np.arange(bearing.n_balls) / bearing.n_balls
+    psi = _ball_angles(bearing, cage_angle)
     s, c = np.sin(psi), np.cos(psi)
     # inner centre relative to the outer centre: radial a - P_d/2 + (ux c + uy s), axial u_j
     radial = a - bearing.radial_clearance + ux * c + uy * s

@@ -166,7 +166,11 @@ def band_velocity_rms(acceleration: Any, fs: float, band_hz: tuple[float, float]
     fs = check_fs(fs)
     a = check_record("acceleration", acceleration, "m/s^2")
     f1, f2 = check_band(band_hz, fs, "band_hz")
-    nperseg = _segment_length(a.size, fs, f1, resolution_hz)
+    return _velocity_rms(a, fs, f1, f2, _segment_length(a.size, fs, f1, resolution_hz))
+
+
+def _velocity_rms(a: np.ndarray, fs: float, f1: float, f2: float, nperseg: int) -> float:
+    """:func:`band_velocity_rms` of a checked record, band and segment length."""
     f, g = scipy.signal.welch(a, fs, window="hann", nperseg=nperseg, noverlap=nperseg // 2,
                               detrend="constant", scaling="density")
     f, g = f[1:], g[1:]                                   # the mean (f = 0) has no velocity
@@ -211,7 +215,7 @@ def overall_levels(acceleration: Any, fs: float, *,
     peak = float(np.max(np.abs(d)))
     band = check_band(velocity_band_hz, fs, "velocity_band_hz")
     nperseg = _segment_length(a.size, fs, band[0], resolution_hz)
-    velocity = band_velocity_rms(a, fs, band, resolution_hz=fs / nperseg)
+    velocity = _velocity_rms(a, fs, *band, nperseg)
     return OverallLevels(acceleration_rms=rms, acceleration_peak=peak, crest_factor=peak / rms,
                          kurtosis=kurtosis(a), velocity_rms=velocity, velocity_band_hz=band,
                          resolution_hz=fs / nperseg)

@@ -101,7 +101,7 @@ def diagnosis_explorer(folder: str | Path | None = None, record: str | int | Non
             if any(k[0] != path for k in loaded):
                 loaded.clear()
             loaded[key] = read_record(path, fs=fs, speed_rpm=speed_rpm, bearing=designation,
-                                      unit=None if is_cwru_record(Path(path)) else unit)
+                                      unit=None if unit is None or is_cwru_record(Path(path)) else unit)
         rec = loaded[key]
         return rec if designation is None else replace(rec, bearing=BallBearing.from_catalog(designation))
 
